@@ -2,8 +2,7 @@
 
 #include <filesystem>
 
-#include "path/bidir_sample_layout.h"
-#include "path/connection.h"
+#include "path/bidir_subpaths.h"
 #include "render/bad_samples.h"
 #include "render/path_log.h"
 #include "path/random_walk.h"
@@ -109,38 +108,20 @@ RGB BdptIntegrator::trace(const Scene& scene, const Ray& ray, Sampler& sampler,
   cameraWalk.startCamera(*camera_, ray);
   while (cameraWalk.alive()) cameraWalk.extend(scene, drawCameraVertex(sampler), scratch, counters);
   // Without the pixel sample (a direct Li call) the light walk's numbers simply follow.
-  if (sample)
-    sampler.startPixelSample(sample->pixel, sample->index, layout.bdptLightBase(maxDepth));
-  lightWalk.startLight(scene, start.uChoice, start.uPos, start.uDir);
-  if (lightWalk.size() > 0) {
-    lightVertices[0].uConnect[0] = start.uLens.x;
-    lightVertices[0].uConnect[1] = start.uLens.y;
-  }
-  const CameraEndpoint* lens = camera_->thinLens() ? camera_.get() : nullptr;
-  LensCrossing crossing;
-  while (lightWalk.alive()) {
-    lightWalk.extend(scene, drawLightVertex(sampler, layout), scratch, counters, lens, &crossing);
-    if (crossing.hit) add(crossing.s, 0, lensCrossingContribution(ctx, crossing));
-  }
-
+  LightSubpathSource source;
+  if (sample) source = {true, sample->pixel, sample->index};
+  else source.reposition = false;
+  traceLightSubpath(scene, sampler, source, layout, maxDepth, start, lightWalk, scratch, counters,
+                    camera_->thinLens() ? camera_.get() : nullptr,
+                    [&](const LensCrossing& crossing) {
+                      add(crossing.s, 0, lensCrossingContribution(ctx, crossing));
+                    });
   const int nCamera = cameraWalk.size(), nLight = lightWalk.size();
   if (counters.log) {
     logSubpath(*counters.log, "camera", cameraVertices, nCamera);
     logSubpath(*counters.log, "light", lightVertices, nLight);
   }
-  // s = 1 (next-event estimation) samples its own light point, so it runs even when the light
-  // subpath could not start (e.g. its sampled point was cut out by an alpha mask): the MIS
-  // weights of the other techniques count on it, and skipping it loses that light.
-  for (int t = 1; t <= std::max(nCamera, 1); ++t)
-    for (int s = 0; s <= std::max(nLight, 1); ++s) {
-      int depth = s + t - 2;
-      if (depth < 0 || depth > maxDepth || (s == 0 && t == 1)) continue;
-      if (s > nLight && !(s == 1 && t >= 2)) continue;
-      if (s == 0) add(s, t, connectEmitter(ctx, cameraVertices, t));
-      else if (t == 1) add(s, t, connectCamera(ctx, lightVertices, s, counters));
-      else if (s == 1) add(s, t, connectLight(ctx, cameraVertices, t, counters));
-      else add(s, t, connectVertices(ctx, lightVertices, s, cameraVertices, t, counters));
-    }
+  connectSubpaths(ctx, lightVertices, nLight, cameraVertices, nCamera, maxDepth, 1, counters, add);
   return L;
 }
 

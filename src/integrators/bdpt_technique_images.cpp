@@ -98,7 +98,8 @@ Image TechniqueImages::image(int s, int t, bool weighted, float splatScale) cons
 }
 
 std::vector<std::string> TechniqueImages::write(const std::string& dir, float splatScale,
-                                                bool weighted, bool unweighted) const {
+                                                bool weighted, bool unweighted,
+                                                const std::string& prefix, bool merging) const {
   std::vector<std::string> files;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -115,7 +116,9 @@ std::vector<std::string> TechniqueImages::write(const std::string& dir, float sp
       RGB rowMean(0.f);  // of the length-k image: the sum of the weighted techniques
       for (int s = 0; s <= k + 1; ++s) {
         row.push_back(image(s, k + 1 - s, w, splatScale));
-        std::string file = fmt::format("{}/bdpt_k{}_s{}_t{}_{}.exr", dir, k, s, k + 1 - s, suffix);
+        std::string file =
+            merging ? fmt::format("{}/{}_k{}_x{}_{}.exr", dir, prefix, k, s - 1, suffix)
+                    : fmt::format("{}/{}_k{}_s{}_t{}_{}.exr", dir, prefix, k, s, k + 1 - s, suffix);
         writeImage(row.back(), file);
         files.push_back(file);
         rowMean += w ? row.back().mean() : image(s, k + 1 - s, true, splatScale).mean();
@@ -127,7 +130,7 @@ std::vector<std::string> TechniqueImages::write(const std::string& dir, float sp
           for (int x = 0; x < width_; ++x)
             grid(s * (width_ + gap) + x, (k - 1) * (height_ + gap) + y) = row[s](x, y) * scale;
     }
-    std::string gridFile = fmt::format("{}/bdpt_techniques_{}.png", dir, suffix);
+    std::string gridFile = fmt::format("{}/{}_techniques_{}.png", dir, prefix, suffix);
     writeImage(grid, gridFile);
     files.push_back(gridFile);
   }

@@ -37,11 +37,16 @@ class TechniqueImages {
   // The image of technique (s, t); splatScale as for Film::image.
   Image image(int s, int t, bool weighted, float splatScale) const;
 
-  // Writes DIR/bdpt_k<k>_s<s>_t<t>_{weighted,unweighted}.exr for the selected kinds, and for
-  // each kind written a grid DIR/bdpt_techniques_{weighted,unweighted}.png: rows by length k,
-  // columns by s, each row exposed for the mean of its own length-k image. Returns the files.
+  // Writes DIR/<prefix>_k<k>_s<s>_t<t>_{weighted,unweighted}.exr for the selected kinds, and
+  // for each kind written a grid DIR/<prefix>_techniques_{weighted,unweighted}.png: rows by
+  // length k, columns by s, each row exposed for the mean of its own length-k image. Returns the
+  // files. With `merging` the images hold merging techniques (VCM) and are named
+  // <prefix>_k<k>_x<i>_...: the merge at path vertex x_i (light side: x_0 .. x_i, camera side:
+  // x_i .. x_k) is stored as technique (s = i + 1, t = k - i), so column s of the grid shows
+  // merges at x_{s-1}.
   std::vector<std::string> write(const std::string& dir, float splatScale, bool weighted,
-                                 bool unweighted) const;
+                                 bool unweighted, const std::string& prefix = "bdpt",
+                                 bool merging = false) const;
 
  private:
   int techniqueIndex(int s, int t) const;  // (s, t) -> 0 .. count-1

@@ -84,6 +84,12 @@ std::string CameraPathIntegrator::replay(const Scene& scene, Point2i pixel, int 
   PathCounters counters;
   counters.log = &log;
   FlushDenormalsScope denormalsAreZero;  // the render loop's floating-point mode
+  if (iterative()) {
+    RenderControl control;
+    control.progress = false;
+    RenderStats stats;
+    beginIteration(scene, index, control, stats);
+  }
   CameraSampleResult r = traceCameraSample(scene, pixel, index, *sampler, scratch, counters);
   SampleDefect d = sampleDefect(r.L);
   log.add("sample value: {}{} ({} rays)", str(r.L),
@@ -134,8 +140,10 @@ void CameraPathIntegrator::render(const Scene& scene, RenderControl& control, Re
                             control.progress, control.timeBudget);
   auto t0 = std::chrono::steady_clock::now();
   int s0 = minTaken, passLen = 1, pass = 0;
+  const bool iterations = iterative();
   while (timeMode || s0 < spp) {
-    int s1 = timeMode ? s0 + 1 : std::min(spp, s0 + passLen);
+    int s1 = timeMode || iterations ? s0 + 1 : std::min(spp, s0 + passLen);
+    if (iterations) beginIteration(scene, s0, control, stats);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1),
                       [&](const tbb::blocked_range<size_t>& range) {
       FlushDenormalsScope denormalsAreZero;  // defined FP mode whoever made the thread pool
@@ -143,7 +151,7 @@ void CameraPathIntegrator::render(const Scene& scene, RenderControl& control, Re
       Sampler& sampler = *ts.sampler;
       PathCounters counters;
       for (size_t ti = range.begin(); ti != range.end(); ++ti) {
-        if (control.stop.load(std::memory_order_relaxed)) break;
+        if (!iterations && control.stop.load(std::memory_order_relaxed)) break;
         const Tile& tile = tiles[ti];
         uint64_t done = 0;
         for (int y = tile.pMin.y; y < tile.pMax.y; ++y)
@@ -175,6 +183,7 @@ void CameraPathIntegrator::render(const Scene& scene, RenderControl& control, Re
     double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (control.stop.load()) {
       stats.interrupted = true;
+      if (iterations) stats.sppDone = s1;  // the pass ran to its end
       break;
     }
     stats.sppDone = s1;

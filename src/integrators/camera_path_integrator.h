@@ -29,6 +29,16 @@ class CameraPathIntegrator : public Integrator {
   // Per-render set-up of derived integrators, run by render() and replay() before any sample.
   virtual void prepare(const Scene& scene) {}
 
+  // Progressive estimators (vertex connection and merging, photon mapping) share state among all
+  // camera samples of an iteration (the light-vertex store). For them the loop runs passes of
+  // one sample per pixel — pass i is iteration i, sample index i — calls beginIteration before
+  // each, and never stops in the middle of a pass, so an image (interrupted, time-limited or
+  // checkpointed) always holds whole iterations. replay() runs beginIteration for the replayed
+  // sample's index first.
+  virtual bool iterative() const { return false; }
+  virtual void beginIteration(const Scene& scene, int iteration, RenderControl& control,
+                              RenderStats& stats) {}
+
   // Radiance arriving at the camera along `ray`. The sampler is positioned after the camera
   // dimensions (film 2D, lens 2D); see docs/dimensions.md.
   virtual RGB Li(const Scene& scene, const Ray& ray, Sampler& sampler, ScratchBuffer& scratch,

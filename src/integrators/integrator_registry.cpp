@@ -6,6 +6,7 @@
 #include "integrators/integrator.h"
 #include "integrators/light_tracer.h"
 #include "integrators/path_integrator.h"
+#include "integrators/vcm.h"
 
 namespace pathlab {
 
@@ -27,6 +28,26 @@ const std::vector<IntegratorInfo>& integratorRegistry() {
       {"techniquesdir", "string",
        "directory for technique images (implies both kinds; default: the output's directory)"},
       {"techniquesmaxlength", "integer", "longest path length with technique images (default 5)"}};
+  // vcm, bpm and ppm are modes of one integrator (integrators/vcm.h).
+  auto vcmParams = [](bool vcm) {
+    std::vector<IntegratorParamSpec> p = {
+        {"maxdepth", "integer", "maximum number of scattering events (default 5)"},
+        {"radius", "float",
+         "initial merging radius r_1 (default: radiusfactor x the scene's bounding radius)"},
+        {"radiusfactor", "float", "default r_1 as a fraction of the scene's radius (0.003)"},
+        {"alpha", "float", "radius reduction: r_i = r_1 i^((alpha-1)/2), alpha in (0,1] (0.75)"},
+        {"lightpathsperiteration", "integer", "light subpaths per iteration (default: pixels)"},
+        {"misheuristic", "string", "power (default), balance, none (uniform weights)"},
+        {"regularize", "bool", "accepted for pbrt compatibility, no effect"},
+        {"visualizeweights", "bool", "write the MIS-weighted image of every technique"},
+        {"techniquesdir", "string",
+         "directory for technique images (connections and merges; default: the output's)"},
+        {"techniquesmaxlength", "integer", "longest path length with technique images (default 5)"}};
+    if (vcm) p.push_back({"merging", "bool", "false: connections only (BDPT) (default true)"});
+    return p;
+  };
+  static const std::vector<IntegratorParamSpec> vcmOnlyParams = vcmParams(true);
+  static const std::vector<IntegratorParamSpec> photonParams = vcmParams(false);
   static const std::vector<IntegratorInfo> registry = {
       {"path",
        "unidirectional path tracing with next-event estimation and MIS",
@@ -52,6 +73,18 @@ const std::vector<IntegratorInfo>& integratorRegistry() {
        "bidirectional path tracing with MIS over all (s,t) techniques",
        bdptParams,
        BdptIntegrator::create},
+      {"vcm",
+       "vertex connection and merging: all BDPT connections plus merging, combined by MIS",
+       vcmOnlyParams,
+       [](const ParamSet& p, const SourceLoc& l) { return VcmIntegrator::create(VcmMode::Vcm, p, l); }},
+      {"bpm",
+       "bidirectional photon mapping: merging at every non-specular camera vertex, with MIS",
+       photonParams,
+       [](const ParamSet& p, const SourceLoc& l) { return VcmIntegrator::create(VcmMode::Bpm, p, l); }},
+      {"ppm",
+       "progressive photon mapping: merging at the first non-specular camera vertex",
+       photonParams,
+       [](const ParamSet& p, const SourceLoc& l) { return VcmIntegrator::create(VcmMode::Ppm, p, l); }},
       {"normals",
        "shading normal at the first hit, mapped to [0,1]",
        {},

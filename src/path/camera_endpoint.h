@@ -30,18 +30,26 @@ class CameraEndpoint {
 
   // The camera vertex of a camera ray (its origin on the lens).
   PathVertex vertex(const Ray& ray) const;
-  // Solid-angle density with which camera rays from lens point pLens take direction w (pdfWe).
+  // Solid-angle density with which camera rays from lens point pLens take direction w (pdfWe),
+  // times the sample-count ratio below. Used for MIS only.
   float pdfDir(const Point3f& pLens, const Vec3f& w) const {
     float pdfPos, pdfDirection;
     camera_.pdfWe(Ray{pLens, w}, &pdfPos, &pdfDirection);
-    return pdfDirection;
+    return pdfDirection * countRatio_;
   }
+  // MIS compares techniques by (sample count x density). pdfWe is uniform over the film, so with
+  // one camera path per pixel and as many light paths as pixels (BDPT, the light tracer) the
+  // counts cancel. An estimator tracing nLight light paths for nPixels camera paths (VCM's
+  // "lightpathsperiteration") passes nPixels / nLight: the camera-side techniques' densities,
+  // which all contain exactly one camera direction density, are scaled by it (Veach thesis
+  // eq. 9.13 with n_i != n_j).
+  void setCameraToLightPathRatio(float ratio) { countRatio_ = ratio; }
   // The same density from the importance We of that ray and its cosine at the lens: cameras
   // whose rays carry weight We cos / (pdfPos pdfDir) = 1 (pbrt-v4's and pathlab's perspective
   // camera, eqs. 16.3/16.4 of the book) have pdfDir = We cos / pdfPos. Saves re-projecting the
   // ray after Camera::sampleWi has done so.
   float pdfDirFromImportance(const RGB& We, float cosLens) const {
-    return We.r * cosLens / lensPdf_;
+    return We.r * cosLens / lensPdf_ * countRatio_;
   }
   // Where `ray` crosses the lens disk for t in (0, tMax) (thin lens only); false otherwise.
   bool intersectLens(const Ray& ray, float tMax, float* tLens) const;
@@ -50,6 +58,7 @@ class CameraEndpoint {
   const Camera& camera_;
   Transform cameraFromWorld_;
   float lensRadius_ = 0, lensPdf_ = 1;
+  float countRatio_ = 1;
   Normal3f nLens_;
 };
 

@@ -42,7 +42,7 @@ PathVertex lightVertexAt(const Light& light, const Point3f& p, const Normal3f& n
 
 }  // namespace
 
-// ---- MIS weights (Georgiev et al. 2012 §4, merging disabled; docs/bdpt.md) ----
+// ---- MIS weights (Georgiev et al. 2012 §4; docs/bdpt.md, docs/vcm.md) ----
 
 float emitterHitWeight(const ConnectionContext& c, const PathVertex* camera, int t,
                        const Light& light) {
@@ -50,7 +50,7 @@ float emitterHitWeight(const ConnectionContext& c, const PathVertex* camera, int
   const PathVertex& prev = camera[t - 2];
   // Length 1 and a light at infinity: s = 0 is the only technique (docs/bdpt.md).
   if (z.atInfinity && t == 2) return 1;
-  const MisHeuristic h = c.mis;
+  const MisHeuristic h = c.mis.h;
   LightEndpointPdfs pdfs = lightEndpointPdfs(c.scene, light, z, prev);
   // The other techniques: s = 1 (x_0 by next-event estimation from z_{t-2}, weighted by its
   // density times dVCM) and s >= 2 (x_0 emitted, emissionPdfW times dVC). For length 1 the s = 1
@@ -63,7 +63,7 @@ float emitterHitWeight(const ConnectionContext& c, const PathVertex* camera, int
 float lightSampleWeight(const ConnectionContext& c, const PathVertex* camera, int t,
                         const PathVertex& x0, float directPdfW) {
   const PathVertex& z = camera[t - 1];
-  const MisHeuristic h = c.mis;
+  const MisHeuristic h = c.mis.h;
   LightEndpointPdfs pdfs = lightEndpointPdfs(c.scene, *x0.light, x0, z, directPdfW);
   if (!(pdfs.direct > 0)) return 0;
   Vec3f w = segmentDirection(z, x0);
@@ -75,15 +75,16 @@ float lightSampleWeight(const ConnectionContext& c, const PathVertex* camera, in
   }
   // s >= 2: x_0 emitted (emitPos) and z reached by the emitted ray, instead of x_0 by NEE.
   float pdfRevZ = z.bsdf.pdf(w, z.wPrev, TransportMode::Importance);
+  // (+ vm: merging at z, with x_0 emitted and z reached by the light subpath.)
   float wCamera = misPow(h, pdfs.emitPos * densityAt(pdfs.emitDir, x0, z) / pdfs.direct) *
-                  (z.dVCM + z.dVC * misPow(h, pdfRevZ));
+                  (c.mis.vm + z.dVCM + z.dVC * misPow(h, pdfRevZ));
   return 1 / (1 + wLight + wCamera);
 }
 
 float cameraSampleWeight(const ConnectionContext& c, const PathVertex* light, int s,
                          const PathVertex& z0, float cameraPdfDir) {
   const PathVertex& y = light[s - 1];
-  const MisHeuristic h = c.mis;
+  const MisHeuristic h = c.mis.h;
   Vec3f w = normalize(z0.p - y.p);  // y -> lens
   // The camera's density of y: a camera ray from the lens point through y.
   if (cameraPdfDir < 0) cameraPdfDir = c.camera.pdfDir(z0.p, -w);
@@ -97,7 +98,7 @@ float cameraSampleWeight(const ConnectionContext& c, const PathVertex* light, in
     y.light->pdfLe(Ray{y.p, w}, y.ng, &pdfPos, &pdfFwdY);
   } else {
     float pdfRevY = y.bsdf.pdf(w, y.wPrev, TransportMode::Radiance);
-    wLight = misPow(h, pdfY) * (y.dVCM + y.dVC * misPow(h, pdfRevY));
+    wLight = misPow(h, pdfY) * (c.mis.vm + y.dVCM + y.dVC * misPow(h, pdfRevY));
     pdfFwdY = y.bsdf.pdf(y.wPrev, w, TransportMode::Importance);
   }
   // t = 0: the light subpath continuing from y into the lens.
@@ -110,7 +111,7 @@ float vertexConnectionWeight(const ConnectionContext& c, const PathVertex* light
                              const PathVertex* camera, int t) {
   const PathVertex& y = light[s - 1];
   const PathVertex& z = camera[t - 1];
-  const MisHeuristic h = c.mis;
+  const MisHeuristic h = c.mis.h;
   Vec3f w = normalize(z.p - y.p);  // y -> z
   float pdfFwdY = y.bsdf.pdf(y.wPrev, w, TransportMode::Importance);
   float pdfRevY = y.bsdf.pdf(w, y.wPrev, TransportMode::Radiance);
@@ -118,13 +119,16 @@ float vertexConnectionWeight(const ConnectionContext& c, const PathVertex* light
   float pdfRevZ = z.bsdf.pdf(-w, z.wPrev, TransportMode::Importance);
   // The camera side's density of y (techniques with fewer light vertices) and the light side's
   // density of z (fewer camera vertices).
-  float wLight = misPow(h, densityAt(pdfFwdZ, z, y)) * (y.dVCM + y.dVC * misPow(h, pdfRevY));
-  float wCamera = misPow(h, densityAt(pdfFwdY, y, z)) * (z.dVCM + z.dVC * misPow(h, pdfRevZ));
+  // (+ vm: merging at y, respectively z; Georgiev et al. 2012 tech. report eq. 40.)
+  float wLight =
+      misPow(h, densityAt(pdfFwdZ, z, y)) * (c.mis.vm + y.dVCM + y.dVC * misPow(h, pdfRevY));
+  float wCamera =
+      misPow(h, densityAt(pdfFwdY, y, z)) * (c.mis.vm + z.dVCM + z.dVC * misPow(h, pdfRevZ));
   return 1 / (1 + wLight + wCamera);
 }
 
 float lensHitWeight(const ConnectionContext& c, const PathVertex& lens) {
-  const MisHeuristic h = c.mis;
+  const MisHeuristic h = c.mis.h;
   // Like a camera path hitting a light, with the lens as the "light": t = 1 samples the lens
   // point like the camera does (lensPdf), t >= 2 add the camera's direction density.
   float lensPdf = c.camera.lensPdf();

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "path/camera_endpoint.h"
+#include "path/mis_recursion.h"
 #include "path/path_vertex.h"
 #include "path/random_walk.h"
 #include "render/render_control.h"
@@ -32,7 +33,7 @@ struct TechniqueContribution {
 struct ConnectionContext {
   const Scene& scene;
   const CameraEndpoint& camera;
-  MisHeuristic mis;
+  MisSettings mis;  // with merging on (mis.vm > 0) the weights count the merging techniques too
 };
 
 // s = 0. camera[t-1] is a surface vertex with an area light, or an escaped vertex at infinity

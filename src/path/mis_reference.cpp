@@ -24,8 +24,9 @@ bool isAtInfinity(const Light& light) {
 
 }  // namespace
 
-void referenceTechniquePdfs(const Scene& scene, const CameraEndpoint& camera, const PathVertex* x,
-                            int k, double* pdfs) {
+void referenceVcmTechniquePdfs(const Scene& scene, const CameraEndpoint& camera,
+                               const PathVertex* x, int k, double eta, bool connections,
+                               double* pdfs, double* mergePdfs) {
   const Light& light = *x[0].light;
   const LightType lightType = light.type();
   // Directions between neighbours, from vertex i towards vertex j.
@@ -68,7 +69,7 @@ void referenceTechniquePdfs(const Scene& scene, const CameraEndpoint& camera, co
       if (s - 1 >= 1 && x[s - 1].delta) possible = false;
       if (s <= k - 1 && x[s].delta) possible = false;
     }
-    if (!possible) {
+    if (!possible || !connections) {
       pdfs[s] = 0;
       continue;
     }
@@ -77,6 +78,35 @@ void referenceTechniquePdfs(const Scene& scene, const CameraEndpoint& camera, co
     for (int i = s; i <= k; ++i) p *= pC[i];
     pdfs[s] = p;
   }
+  if (!mergePdfs) return;
+  // Merging at x_i (Georgiev et al. 2012, eq. 19): the light subpath samples x_0 .. x_i (x_0 by
+  // emission), the camera subpath x_k .. x_i, and the kernel accepts the pair with probability
+  // ~ pi r^2 p_L(x_i); eta = n_VM pi r^2 counts the light paths each camera vertex merges with.
+  for (int i = 0; i <= k; ++i) {
+    const bool mergeable = i >= 1 && i <= k - 1 && x[i].type == VertexType::Surface &&
+                           !x[i].delta && eta > 0;
+    double p = mergeable ? eta : 0.0;
+    for (int j = 0; j <= i && p > 0; ++j) p *= pL[j];
+    for (int j = i; j <= k && p > 0; ++j) p *= pC[j];
+    mergePdfs[i] = p;
+  }
+}
+
+void referenceTechniquePdfs(const Scene& scene, const CameraEndpoint& camera, const PathVertex* x,
+                            int k, double* pdfs) {
+  referenceVcmTechniquePdfs(scene, camera, x, k, 0, true, pdfs, nullptr);
+}
+
+double referenceVcmWeight(const Scene& scene, const CameraEndpoint& camera, const PathVertex* x,
+                          int k, double eta, bool connections, bool merge, int index,
+                          MisHeuristic heuristic) {
+  std::vector<double> pdfs(k + 2), mergePdfs(k + 1);
+  referenceVcmTechniquePdfs(scene, camera, x, k, eta, connections, pdfs.data(), mergePdfs.data());
+  double sum = 0;
+  for (double p : pdfs) sum += misPowD(heuristic, p);
+  for (double p : mergePdfs) sum += misPowD(heuristic, p);
+  double own = merge ? mergePdfs[index] : pdfs[index];
+  return sum > 0 ? misPowD(heuristic, own) / sum : 0.0;
 }
 
 double referenceMisWeight(const Scene& scene, const CameraEndpoint& camera, const PathVertex* x,

@@ -23,6 +23,19 @@ namespace pathlab {
 void referenceTechniquePdfs(const Scene& scene, const CameraEndpoint& camera, const PathVertex* x,
                             int k, double* pdfs);
 
+// With vertex merging (Georgiev et al. 2012): also the densities of the merging techniques at
+// every vertex x_i (mergePdfs, k + 1 entries; non-zero only for interior surface vertices with a
+// non-Dirac BSDF), eta = n_VM pi r^2 (tech. report eq. 19); `connections` false zeroes every
+// connection technique (bidirectional photon mapping). The density of x_i's merge is
+// eta * prod_{j<=i} p_L(x_j) * prod_{j>=i} p_C(x_j).
+void referenceVcmTechniquePdfs(const Scene& scene, const CameraEndpoint& camera,
+                               const PathVertex* x, int k, double eta, bool connections,
+                               double* pdfs, double* mergePdfs);
+// The weight of connection technique `index` (= s) or, with `merge`, of the merge at x_index.
+double referenceVcmWeight(const Scene& scene, const CameraEndpoint& camera, const PathVertex* x,
+                          int k, double eta, bool connections, bool merge, int index,
+                          MisHeuristic heuristic);
+
 double referenceMisWeight(const Scene& scene, const CameraEndpoint& camera, const PathVertex* x,
                           int k, int s, MisHeuristic heuristic);
 

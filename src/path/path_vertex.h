@@ -13,9 +13,10 @@
 //    of the subpath up to and including this vertex's position divided by its density. For a
 //    camera subpath it carries radiance-transport factors, for a light subpath emitted radiance
 //    and importance-transport factors (with Veach's shading-normal correction, §5.3).
-//  - dVCM and dVC are the recursive MIS quantities of Georgiev et al. 2012 ("Implementing Vertex
-//    Connection and Merging", tech. report, §4 with merging disabled), already raised to the
-//    heuristic's exponent; see docs/bdpt.md for their definition in this code.
+//  - dVCM, dVC and dVM are the recursive MIS quantities of Georgiev et al. 2012 ("Implementing
+//    Vertex Connection and Merging", tech. report, §4; dVM is zero without merging), already
+//    raised to the heuristic's exponent; see docs/bdpt.md and docs/vcm.md for their definition
+//    in this code.
 #pragma once
 
 #include <cstdint>
@@ -64,7 +65,7 @@ struct PathVertex {
   RGB beta;
   float pdfFwd = 0;  // density of this vertex when sampled by its own subpath
   float pdfRev = 0;  // density when sampled from the other side (set once the next vertex exists)
-  float dVCM = 0, dVC = 0;
+  float dVCM = 0, dVC = 0, dVM = 0;
   const Light* light = nullptr;  // Light vertex: its light. Surface vertex: area light hit, if any.
   BSDF bsdf;                     // Surface vertices only
   // Random numbers reserved for this vertex's connection (docs/bdpt.md "sample layout"): camera

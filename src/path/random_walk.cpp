@@ -64,7 +64,7 @@ void RandomWalk::startLight(const Scene& scene, float uChoice, Point2f uPos, Poi
   v.pdfFwd = pick * posPdf;
   // For the t = 1 connection of x_0 itself (a path of length 1): the only other technique that
   // samples it is s = 0, which needs a light the camera can hit at finite distance.
-  v.dVCM = type == LightType::Area ? misPow(settings_.mis, 1 / (pick * posPdf)) : 0.f;
+  v.dVCM = type == LightType::Area ? misPow(settings_.mis.h, 1 / (pick * posPdf)) : 0.f;
   v.dVC = 0;
   n_ = 1;
 
@@ -96,7 +96,7 @@ MisQuantities RandomWalk::towards(const Scene& scene, PathVertex& next, float* d
   // positions rather than from the sampling routines, so every technique that can build this
   // path computes its weights from the same numbers (sampled rays leave from offset origins,
   // which at grazing angles changes cosines by ~1e-3 relative).
-  const MisHeuristic h = settings_.mis;
+  const MisSettings& h = settings_.mis;
   PathVertex& prev = v_[n_ - 1];
   Vec3f w = segmentDirection(prev, next);
   *directPdf = 1;
@@ -131,7 +131,7 @@ void RandomWalk::extend(const Scene& scene, const WalkNumbers& u, ScratchBuffer&
                         LensCrossing* crossing) {
   if (crossing) crossing->hit = false;
   if (!alive_) return;
-  const MisHeuristic h = settings_.mis;
+  const MisSettings& h = settings_.mis;
   PathVertex& prev = v_[n_ - 1];
   const bool full = n_ == settings_.maxVertices;  // only a lens crossing can still count
 
@@ -186,6 +186,7 @@ void RandomWalk::extend(const Scene& scene, const WalkNumbers& u, ScratchBuffer&
       MisQuantities m = towards(scene, v, &directPdf);
       v.dVCM = m.dVCM;  // no conversion: the vertex's measure is the direction
       v.dVC = m.dVC;
+      v.dVM = m.dVM;
       ++n_;
     }
     return;
@@ -216,6 +217,7 @@ void RandomWalk::extend(const Scene& scene, const WalkNumbers& u, ScratchBuffer&
                              prev.atInfinity ? 1.f : distanceSquared(prev.p, si.p), cosIn);
   v.dVCM = m.dVCM;
   v.dVC = m.dVC;
+  v.dVM = m.dVM;
   v.bsdf = si.material->getBSDF(si, scratch);
   v.delta = isDeltaBsdf(v.bsdf);
   ++n_;

@@ -54,7 +54,7 @@ class RandomWalk {
   struct Settings {
     int maxVertices = 2;  // capacity of the vertex array (including the start vertex)
     int rrStartDepth = 1;
-    MisHeuristic mis = MisHeuristic::Power;
+    MisSettings mis;  // heuristic and, for vertex merging, the VCM factors (mis_recursion.h)
   };
 
   RandomWalk(PathVertex* vertices, const Settings& settings)

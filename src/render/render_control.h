@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pathlab {
 
@@ -20,6 +22,18 @@ struct RenderStats {
   uint64_t refusedSplats = 0;    // splat terms too large for the film's exact sums (film/exact_sum.h)
   bool interrupted = false;
   bool timeLimited = false;
+  // Integrator-specific figures (VCM: iterations, light vertices stored, merges per camera
+  // vertex, grid build time, vertex-store memory; ...), in the order the integrator added them;
+  // --stats writes them as the object "integrator_figures" and the summary prints them.
+  std::vector<std::pair<std::string, double>> figures;
+  void setFigure(const std::string& name, double value) {
+    for (auto& f : figures)
+      if (f.first == name) {
+        f.second = value;
+        return;
+      }
+    figures.emplace_back(name, value);
+  }
 };
 
 // Per-thread counters, summed into RenderStats when a tile finishes (no atomics per ray).

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 
@@ -207,6 +208,13 @@ std::string renderStatsJson(const RenderJobResult& r) {
   field("resumed", flag(r.resumed));
   field("resumed_at_spp", std::to_string(r.resumedAtSpp));
   field("checkpoints_written", std::to_string(r.checkpointsWritten));
+  std::string figures = "{";
+  for (size_t i = 0; i < s.figures.size(); ++i)
+    figures += fmt::format("{}{}: {}", i ? ", " : "", quoted(s.figures[i].first),
+                           std::isfinite(s.figures[i].second)
+                               ? fmt::format("{:.9g}", s.figures[i].second)
+                               : std::string("null"));
+  field("integrator_figures", figures + "}");
   j += fmt::format("  \"output\": {}\n}}\n", quoted(r.outputFile));
   return j;
 }
@@ -222,6 +230,7 @@ std::string renderSummary(const RenderJobResult& r) {
       s.renderSeconds, sps * 1e-6, mrays, s.nanSamples, s.negativeSamples);
   if (s.interrupted) msg += " [interrupted]";
   if (s.timeLimited) msg += fmt::format(" [time budget reached at {} spp]", s.sppDone);
+  for (const auto& [name, value] : s.figures) msg += fmt::format("\n  {}: {:.6g}", name, value);
   msg += "\nwrote " + r.outputFile;
   return msg;
 }
