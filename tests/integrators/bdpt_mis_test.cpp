@@ -193,5 +193,117 @@ TEST(BdptMis, EachClassOfTechniqueDominatesSomewhere) {
   }
 }
 
+// ---- Vertex connection and merging (Georgiev et al. 2012) ----
+//
+// With merging on, the connection weights count the merging techniques too (vm) and every vertex
+// carries dVM. For every non-zero connection contribution sampled with VCM's settings:
+//  - its fast weight equals the brute force with merging (referenceVcmWeight) to 1e-4;
+//  - the fast weights of all connection and merging techniques of the path, from replayed
+//    subpaths, sum to 1 (1e-4);
+//  - each merge's fast weight equals the brute force, both from replayed subpaths and with the
+//    real walks' vertex on one side (so the walks' dVM recursion is what is tested).
+// Also with connections off (bidirectional photon mapping: only merges compete).
+struct VcmCheckCounts {
+  int connections = 0, merges = 0, realWalkMerges = 0;
+};
+
+void checkVcmScene(const MisScene& ms, const MisSettings& mis, double eta, bool connections,
+                   VcmCheckCounts* counts) {
+  test::BuiltScene b = test::buildTestScene(ms.text);
+  ScratchBuffer scratch;
+  const int maxDepth = 5;
+  const MisHeuristic h = mis.h;
+  const double tol = 1e-4;
+  for (int i = 0; i < 3000; ++i) {
+    Point2i pixel{i % 16, (i / 16) % 16};
+    test::sampleTechniques(b, mis, maxDepth, pixel, i / 256, 11, scratch,
+                           [&](const test::SampledTechnique& st) {
+      if (st.c.L.isBlack()) return;
+      const std::vector<PathVertex>& x = st.path;
+      const int k = int(x.size()) - 1;
+      std::vector<double> pdfs(k + 2), mergePdfs(k + 1);
+      referenceVcmTechniquePdfs(*b.scene, *b.camera, x.data(), k, eta, connections, pdfs.data(),
+                                mergePdfs.data());
+      if (connections && st.c.misWeight > 0) {
+        double ref = referenceVcmWeight(*b.scene, *b.camera, x.data(), k, eta, true, false, st.s, h);
+        EXPECT_NEAR(st.c.misWeight, ref, tol * std::max(ref, 1e-30))
+            << ms.name << " s=" << st.s << " t=" << st.t;
+        ++counts->connections;
+      }
+      double sum = 0;
+      for (int s2 = 0; s2 <= k + 1; ++s2)
+        if (pdfs[s2] > 0) sum += test::replayedWeight(b, mis, x, s2);
+      for (int v = 1; v <= k - 1; ++v) {
+        if (!(mergePdfs[v] > 0)) continue;
+        double ref = referenceVcmWeight(*b.scene, *b.camera, x.data(), k, eta, connections, true, v, h);
+        float fast = test::replayedMergeWeight(b, mis, x, v);
+        EXPECT_NEAR(fast, ref, tol * std::max(ref, 1e-30)) << ms.name << " merge at x" << v;
+        sum += fast;
+        ++counts->merges;
+        // The same merge with the real walk's vertex on the side it came from.
+        const bool fromLight = st.t == 0 || v <= st.s - 1;
+        std::vector<PathVertex> light, cam, unused;
+        float real;
+        if (fromLight) {
+          test::replaySplit(b, mis, x, v, &unused, &cam);
+          real = vertexMergeWeight(mis, cam.back(), x[v].wPrev, x[v].dVCM, x[v].dVM);
+        } else {
+          test::replaySplit(b, mis, x, v + 1, &light, &unused);
+          real = vertexMergeWeight(mis, x[v], light.back().wPrev, light.back().dVCM,
+                                   light.back().dVM);
+        }
+        EXPECT_NEAR(real, ref, tol * std::max(ref, 1e-30))
+            << ms.name << " merge at x" << v << " with the " << (fromLight ? "light" : "camera")
+            << " walk's vertex, s=" << st.s << " t=" << st.t;
+        ++counts->realWalkMerges;
+      }
+      // Paths no merge can sample and connections are off: nothing to sum.
+      bool anyTechnique = false;
+      for (double p : pdfs) anyTechnique |= p > 0;
+      for (double p : mergePdfs) anyTechnique |= p > 0;
+      if (anyTechnique) EXPECT_NEAR(sum, 1.0, tol) << ms.name << " s=" << st.s << " t=" << st.t;
+    });
+  }
+}
+
+TEST(VcmMis, FastWeightsWithMergingMatchBruteForceAndSumToOne) {
+  // eta = n_VM pi r^2 of order 1, so that merges and connections share the weight.
+  const float radius = 0.05f;
+  const double lightPaths = 256;
+  const double eta = 3.14159265358979 * radius * radius * lightPaths;
+  for (MisHeuristic h : {MisHeuristic::Power, MisHeuristic::Balance, MisHeuristic::None}) {
+    for (bool connections : {true, false}) {
+      MisSettings mis = MisSettings::vcm(h, radius, lightPaths, connections, true);
+      VcmCheckCounts counts;
+      for (const MisScene& ms : misScenes()) checkVcmScene(ms, mis, eta, connections, &counts);
+      if (connections) EXPECT_GT(counts.connections, 5000);
+      EXPECT_GT(counts.merges, 5000);
+      EXPECT_GT(counts.realWalkMerges, 5000);
+    }
+  }
+}
+
+// Merging is not a formality: on the scene with a glass sphere (caustics, paths through specular
+// chains) and a wide kernel (eta ~ 32) merges take more than half the weight on some paths and
+// less on others. (With eta ~ 2 as in the test above the largest merge weight seen is ~0.5:
+// connections win almost everywhere in these small diffuse-lit scenes, as they should.)
+TEST(VcmMis, MergesDominateSomewhereButNotEverywhere) {
+  test::BuiltScene b = test::buildTestScene(misScenes()[2].text);
+  ScratchBuffer scratch;
+  const MisSettings mis = MisSettings::vcm(MisHeuristic::Power, 0.2f, 256, true, true);
+  int mergeAbove = 0, mergeBelow = 0;
+  for (int i = 0; i < 2000; ++i)
+    test::sampleTechniques(b, mis, 5, {i % 16, i / 16 % 16}, i / 256, 5, scratch,
+                           [&](const test::SampledTechnique& st) {
+      const int k = int(st.path.size()) - 1;
+      for (int v = 1; v <= k - 1; ++v) {
+        if (!mergeable(st.path[v])) continue;
+        (test::replayedMergeWeight(b, mis, st.path, v) > 0.5f ? mergeAbove : mergeBelow)++;
+      }
+    });
+  EXPECT_GT(mergeAbove, (mergeAbove + mergeBelow) / 100);
+  EXPECT_GT(mergeBelow, (mergeAbove + mergeBelow) / 100);
+}
+
 }  // namespace
 }  // namespace pathlab

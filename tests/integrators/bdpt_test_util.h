@@ -13,6 +13,7 @@
 #include "path/light_endpoint.h"
 #include "path/mis_recursion.h"
 #include "path/random_walk.h"
+#include "path/vertex_merging.h"
 #include "render/scene_builder.h"
 #include "sampling/independent_sampler.h"
 #include "scene/scene_description.h"
@@ -52,7 +53,7 @@ inline PathVertex asLightVertex(const Scene& scene, const PathVertex& v) {
 
 // Samples one camera sample's subpaths like BdptIntegrator::trace and reports every technique
 // with a non-zero contribution, with its complete path.
-inline void sampleTechniques(const BuiltScene& b, MisHeuristic h, int maxDepth, Point2i pixel,
+inline void sampleTechniques(const BuiltScene& b, const MisSettings& h, int maxDepth, Point2i pixel,
                              int index, uint64_t seed, ScratchBuffer& scratch,
                              const std::function<void(const SampledTechnique&)>& report) {
   const Scene& scene = *b.scene;
@@ -130,8 +131,8 @@ inline void sampleTechniques(const BuiltScene& b, MisHeuristic h, int maxDepth, 
 // The MIS quantities the walks store, rebuilt for the split (s, t = k + 1 - s) of the complete
 // path x (x[0] a Light vertex): light subpath x_0 .. x_{s-1} (for t = 0 its last vertex is the
 // lens), camera subpath x_k .. x_s. Densities are evaluated (BSDF::pdf) instead of sampled.
-inline void replaySplit(const BuiltScene& b, MisHeuristic h, const std::vector<PathVertex>& x,
-                        int s, std::vector<PathVertex>* lightOut,
+inline void replaySplit(const BuiltScene& b, const MisSettings& h,
+                        const std::vector<PathVertex>& x, int s, std::vector<PathVertex>* lightOut,
                         std::vector<PathVertex>* cameraOut) {
   const Scene& scene = *b.scene;
   const CameraEndpoint& camera = *b.camera;
@@ -146,7 +147,7 @@ inline void replaySplit(const BuiltScene& b, MisHeuristic h, const std::vector<P
     const Light& light = *x[0].light;
     LightEndpointPdfs pdfs = lightEndpointPdfs(scene, light, x[0], x[1]);
     PathVertex y0 = x[0];
-    y0.dVCM = light.type() == LightType::Area ? misPow(h, 1 / pdfs.emitPos) : 0.f;
+    y0.dVCM = light.type() == LightType::Area ? misPow(h.h, 1 / pdfs.emitPos) : 0.f;
     y0.dVC = 0;
     lightOut->push_back(y0);
     float cos0 = light.type() == LightType::Area ? absDot(x[0].ng, dir(0, 1)) : 1.f;
@@ -159,6 +160,7 @@ inline void replaySplit(const BuiltScene& b, MisHeuristic h, const std::vector<P
       MisQuantities m = misAtHit(h, pending, directPdf, d2(i - 1, i), absDot(v.ng, dir(i - 1, i)));
       v.dVCM = m.dVCM;
       v.dVC = m.dVC;
+      v.dVM = m.dVM;
       if (i < s - 1) {
         Vec3f wNext = dir(i, i + 1);
         float pf = v.delta ? 1.f : v.bsdf.pdf(v.wPrev, wNext, TransportMode::Importance);
@@ -183,10 +185,12 @@ inline void replaySplit(const BuiltScene& b, MisHeuristic h, const std::vector<P
       if (v.atInfinity) {
         v.dVCM = pending.dVCM;
         v.dVC = pending.dVC;
+        v.dVM = pending.dVM;
       } else {
         MisQuantities m = misAtHit(h, pending, 1, d2(i + 1, i), absDot(v.ng, dir(i + 1, i)));
         v.dVCM = m.dVCM;
         v.dVC = m.dVC;
+        v.dVM = m.dVM;
       }
       if (j < t - 1) {
         Vec3f wNext = dir(i, i - 1);
@@ -200,8 +204,8 @@ inline void replaySplit(const BuiltScene& b, MisHeuristic h, const std::vector<P
 }
 
 // The fast MIS weight of technique s for the complete path x, from replayed subpaths.
-inline float replayedWeight(const BuiltScene& b, MisHeuristic h, const std::vector<PathVertex>& x,
-                            int s) {
+inline float replayedWeight(const BuiltScene& b, const MisSettings& h,
+                            const std::vector<PathVertex>& x, int s) {
   const int k = int(x.size()) - 1, t = k + 1 - s;
   std::vector<PathVertex> light, cam;
   replaySplit(b, h, x, s, &light, &cam);
@@ -211,6 +215,17 @@ inline float replayedWeight(const BuiltScene& b, MisHeuristic h, const std::vect
   if (t == 1) return cameraSampleWeight(ctx, light.data(), s, b.camera->vertex(Ray{x[k].p, {0, 0, 1}}));
   if (s == 1) return lightSampleWeight(ctx, cam.data(), t, x[0]);
   return vertexConnectionWeight(ctx, light.data(), s, cam.data(), t);
+}
+
+// The fast MIS weight of the merge at vertex x_i (1 <= i <= k - 1) of the complete path x, from
+// replayed subpaths: light subpath x_0 .. x_i, camera subpath x_k .. x_i.
+inline float replayedMergeWeight(const BuiltScene& b, const MisSettings& h,
+                                 const std::vector<PathVertex>& x, int i) {
+  std::vector<PathVertex> light, cam, unused;
+  replaySplit(b, h, x, i + 1, &light, &unused);
+  replaySplit(b, h, x, i, &unused, &cam);
+  const PathVertex& y = light.back();
+  return vertexMergeWeight(h, cam.back(), y.wPrev, y.dVCM, y.dVM);
 }
 
 }  // namespace pathlab::test
