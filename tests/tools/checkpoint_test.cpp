@@ -81,7 +81,10 @@ TEST_P(InterruptResume, KilledAtRandomTimesAndResumedGivesTheSameImageBitForBit)
   const std::string common =
       "render " + scene_ + " --integrator " + integrator +
       " --seed 7 --quiet --maxdepth 6 --resolution 64x48 --spp " +
-      (integrator == "path" ? "256" : "96");
+      (integrator == "path" ? "256" : "96") +
+      // VCM: light paths per iteration other than one per pixel (splats scaled, pixels
+      // sharing light paths).
+      (integrator == "vcm" ? " --set lightpathsperiteration=1000" : "");
   CliRun ref = run(common + " -o " + path("ref.exr") + " --stats " + path("ref.json"));
   ASSERT_EQ(ref.status, 0) << ref.err;
   std::string refJson = bytesOf(path("ref.json"));
@@ -127,11 +130,11 @@ TEST_P(InterruptResume, KilledAtRandomTimesAndResumedGivesTheSameImageBitForBit)
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, InterruptResume,
-                         ::testing::Values("path", "lighttracer", "bdpt"));
+                         ::testing::Values("path", "lighttracer", "bdpt", "vcm", "bpm", "ppm"));
 
 // The exact splat sums make light-path integrators independent of the thread count too.
 TEST_F(CheckpointCli, SplattingIntegratorsAreIndependentOfTheThreadCount) {
-  for (const char* integrator : {"lighttracer", "bdpt"}) {
+  for (const char* integrator : {"lighttracer", "bdpt", "vcm", "bpm", "ppm"}) {
     std::string common = "render " + scene_ + " --integrator " + std::string(integrator) +
                          " --seed 3 --spp 8 --quiet";
     ASSERT_EQ(run(common + " --threads 1 -o " + path("t1.exr")).status, 0);
@@ -236,9 +239,11 @@ TEST_F(CheckpointCli, ReplayReproducesTheRenderedSample) {
   std::string scene = kBox;
   scene.replace(scene.find("PixelFilter \"gaussian\""), 22, "PixelFilter \"box\"");
   std::string file = write("boxfilter.pbrt", scene);
-  for (const char* integrator : {"path", "bdpt"}) {
+  int mergesLogged = 0;
+  for (const char* integrator : {"path", "bdpt", "vcm"}) {
     std::string common = "render " + file + " --seed 9 --quiet --integrator " +
-                         std::string(integrator);
+                         std::string(integrator) +
+                         (std::string(integrator) == "vcm" ? " --set radius=0.3" : "");
     ASSERT_EQ(run(common + " --spp 1 -o " + path("one.pfm")).status, 0);
     Image img = readImage(path("one.pfm"));
     for (auto [x, y] : std::vector<std::pair<int, int>>{{20, 16}, {7, 25}, {33, 4}}) {
@@ -251,15 +256,17 @@ TEST_F(CheckpointCli, ReplayReproducesTheRenderedSample) {
                                                "([-0-9.e+]+)\\)")))
           << r.out;
       EXPECT_NE(r.out.find("camera ray: o"), std::string::npos) << r.out;
+      if (r.out.find("merge: camera vertex") != std::string::npos) ++mergesLogged;
       for (int c = 0; c < 3; ++c) {
         float logged = std::stof(m[c + 1]);
         if (std::string(integrator) == "path")
           EXPECT_NEAR(logged, img(x, y)[c], 1e-6f * std::max(1.f, logged)) << x << "," << y;
-        else  // BDPT's pixel also holds other samples' splats: the logged value is a part
+        else  // BDPT's and VCM's pixels also hold other samples' splats: the logged value is a part
           EXPECT_LE(logged, img(x, y)[c] * (1 + 1e-6f) + 1e-6f) << x << "," << y;
       }
     }
   }
+  EXPECT_GE(mergesLogged, 2) << "VCM's replay lists the merges of the sample";
   // The log names each vertex; a pixel outside the film is an error.
   CliRun r = run("render " + file + " --seed 9 --spp 1 --pixel 20,16 --sample-index 5");
   EXPECT_EQ(r.status, 0);
