@@ -11,7 +11,10 @@
 //  - bad parameters are file:line:col errors.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <filesystem>
 
 #include "agreement_scenes.h"
 #include "core/error.h"
@@ -214,6 +217,57 @@ TEST(Vcm, StatsReportTheStoreAndTheMerges) {
   EXPECT_GT(figure("light_vertices_stored_per_iteration"), 500);
   EXPECT_GT(figure("merges_per_camera_vertex"), 1);
   EXPECT_GT(figure("vertex_store_mib"), 0);
+}
+
+// ---- Technique images ----
+
+// --write-techniques (techniquesdir) writes the MIS-weighted image of every connection technique
+// (vcm_connect_k<k>_s<s>_t<t>) and every merging technique (vcm_merge_k<k>_x<i>: the merge at
+// path vertex x_i); together they add up to the vcm image, and merging carries a real share.
+TEST(Vcm, WeightedConnectionAndMergingImagesAddUpToTheImage) {
+  auto dir = std::filesystem::temp_directory_path() / "pathlab-vcm-techniques";
+  std::filesystem::remove_all(dir);
+  RenderOptions opt;
+  opt.integrator = "vcm";
+  opt.maxDepth = 3;  // path lengths 1 .. 4, all covered
+  opt.seed = 5;
+  opt.spp = 4;
+  opt.set = {{"techniquesdir", dir.string()}, {"techniquesmaxlength", "4"}, {"radius", "0.1"}};
+  Image image = test::renderText(scenes()[5].text, opt).image;  // thin lens: t = 0 too
+  Image sum(image.width(), image.height()), merges(image.width(), image.height());
+  int files = 0;
+  for (int k = 1; k <= 4; ++k) {
+    for (int s = 0; s <= k + 1; ++s) {
+      Image t = readImage(fmt::format("{}/vcm_connect_k{}_s{}_t{}_weighted.exr", dir.string(), k,
+                                      s, k + 1 - s));
+      for (int y = 0; y < t.height(); ++y)
+        for (int x = 0; x < t.width(); ++x) sum(x, y) += t(x, y);
+      ++files;
+    }
+    for (int i = 1; i <= k - 1; ++i) {
+      Image t = readImage(fmt::format("{}/vcm_merge_k{}_x{}_weighted.exr", dir.string(), k, i));
+      for (int y = 0; y < t.height(); ++y)
+        for (int x = 0; x < t.width(); ++x) {
+          sum(x, y) += t(x, y);
+          merges(x, y) += t(x, y);
+        }
+      ++files;
+    }
+  }
+  EXPECT_EQ(files, (3 + 4 + 5 + 6) + (0 + 1 + 2 + 3));
+  double total = 0, merged = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(sum(x, y)[c], image(x, y)[c], 1e-4f * std::max(1.f, image(x, y)[c]))
+            << x << "," << y;
+        total += image(x, y)[c];
+        merged += merges(x, y)[c];
+      }
+  EXPECT_GT(merged, 0.01 * total);
+  EXPECT_TRUE(std::filesystem::exists(dir / "vcm_merge_techniques_weighted.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "vcm_connect_techniques_weighted.png"));
+  std::filesystem::remove_all(dir);
 }
 
 // ---- Bad parameters ----
