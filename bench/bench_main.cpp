@@ -8,6 +8,11 @@
 //
 //   pathlab_bench [--quick] [--scene NAME[,NAME...]] [--shared DIR] [--scene-dir DIR]
 //                 [--rays N] [--repeats N] [--threads N]
+//   pathlab_bench --benchmark_filter=REGEX [other --benchmark_* flags]
+//
+// The second form runs the Google Benchmark microbenchmarks of bench/*_benchmark.cpp instead
+// (e.g. RangeSearch: bench/range_grid_benchmark.cpp).
+#include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 #include <unistd.h>
@@ -58,7 +63,9 @@ void usage() {
       "                 temporary folder, removed at exit)\n"
       "  --rays N       size of the recorded ray set per scene (default 4000000)\n"
       "  --repeats N    timed runs per ray kind, median reported (default 5)\n"
-      "  --threads N    worker threads (default: all cores)\n");
+      "  --threads N    worker threads (default: all cores)\n"
+      "  --benchmark_filter=REGEX  run the Google Benchmark microbenchmarks instead\n"
+      "                 (bench/*_benchmark.cpp; --benchmark_list_tests=true lists them)\n");
 }
 
 Flags parseFlags(int argc, char** argv) {
@@ -185,6 +192,14 @@ void printPbrtComparison(const SceneBenchmarkResult& r, bool full) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], "--benchmark_", 12) == 0) {
+      benchmark::Initialize(&argc, argv);
+      if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+      benchmark::RunSpecifiedBenchmarks();
+      benchmark::Shutdown();
+      return 0;
+    }
   try {
     Flags flags = parseFlags(argc, argv);
     std::optional<tbb::global_control> limit;

@@ -48,6 +48,9 @@ void RangeGrid::build(const Point3f* first, size_t count, size_t stride, float r
 
   size_t buckets = roundUpPow2(options_.tableSize ? options_.tableSize : count);
   bucketMask_ = uint32_t(buckets - 1);
+  for (tableShift_ = 0; (size_t(1) << tableShift_) < buckets;) ++tableShift_;
+  dimX_ = uint64_t(maxCell_[0]) + 1;
+  dimY_ = uint64_t(maxCell_[1]) + 1;
   auto bucket = [&](const Point3f& p) {
     return bucketOf(cellCoord(p.x, 0), cellCoord(p.y, 1), cellCoord(p.z, 2));
   };

@@ -2,17 +2,23 @@
 // of this camera vertex" lookup of vertex merging / photon mapping (Georgiev et al. 2012, "Light
 // Transport Simulation with Vertex Connection and Merging", §4; Hachisuka and Jensen 2009,
 // "Stochastic Progressive Photon Mapping"). A hashed uniform grid, as SmallVCM's HashGrid and
-// pbrt-v4's SPPM grid: integer cell coordinates are hashed into a power-of-two table of about as
-// many buckets as points (Teschner et al. 2003, "Optimized Spatial Hashing for Collision Detection
-// of Deformable Objects"), and a counting sort lays the points out bucket by bucket in one array,
-// so that a query reads a few contiguous runs. The grid was measured against a median-split
-// kd-tree (Jensen's photon map) and at two cell sizes: bench/range_grid_benchmark.cpp.
+// pbrt-v4's SPPM grid: integer cell coordinates map to a power-of-two table of about as many
+// buckets as points, and a counting sort lays the points out bucket by bucket in one array, so a
+// query reads a few contiguous runs.
+//
+// Measured (bench/range_grid_benchmark.cpp: 2^20 points on the walls of a box, r = 0.003 x the
+// scene diameter, one thread; three runs on a shared 2-core machine): cells of 2r answer
+// queries of radius r 1.3-1.9x faster than cells of r, and of radius 3r 1.4-3x faster (a query
+// box covers 2x2x2 cells instead of 3x3x3, and with 8x fewer cells the table stays a dense
+// grid), though they test ~35% more candidates; builds take the same time. Against a
+// median-split kd-tree (Jensen's photon map): 1.3-2.6x faster queries of radius r, from parity
+// to 2.7x at 3r, and 4-5x faster builds.
 //
 // Correctness never rests on the hash or on r <= the build radius: every candidate's distance is
 // tested, the buckets of the cells a query covers are deduplicated before they are read (two cells
-// sharing a bucket would otherwise report its points twice), and a query wider than the table
-// reads every point once. Build and query are single-threaded and deterministic; concurrent
-// queries on a built grid are safe (query is const and touches no shared scratch).
+// sharing a bucket would otherwise report its points twice, as SmallVCM's can), and a query wider
+// than the table reads every point once. Build and query are single-threaded and deterministic;
+// concurrent queries on a built grid are safe (query is const and touches no shared scratch).
 #pragma once
 
 #include <algorithm>
@@ -30,7 +36,8 @@ class RangeGrid {
   // Knobs for the tests and the benchmark; the defaults are the measured choice.
   struct Options {
     // Cell edge = cellScale * build radius. 2 is SmallVCM's choice (a query of the build radius
-    // covers at most 2x2x2 cells), 1 pbrt-v4's (3x3x3 smaller cells, fewer points to test).
+    // covers 2x2x2 cells), 1 about pbrt-v4's SPPM grid (3x3x3 cells, fewer points to test);
+    // 2 measured faster (see above).
     float cellScale = 2.f;
     // Hash buckets, rounded up to a power of two; 0: the smallest power of two >= the point
     // count. Tests set it tiny to force collisions.
@@ -78,28 +85,47 @@ class RangeGrid {
     t = std::floor(std::min(std::max(0.f, t), maxCell_[axis]));  // max(0, NaN) = 0
     return int32_t(t);
   }
-  // Odd multipliers spread the three coordinates over 64 bits and mixBits makes every bit
-  // depend on all of them: a power-of-two mask keeps only low bits, which Teschner's XOR of
-  // primes alone leaves correlated with the low bits of x, y and z.
+  // The bucket of a cell. Cells are numbered in x-major linear order, lin = x + X (y + Y z), and
+  // lin mod T (T = table size) is a dense grid: neighbouring cells along x get neighbouring
+  // buckets, so after the counting sort their points are neighbours in memory too and a query
+  // reads a few long runs instead of one random run per cell. Each slab of T consecutive cells is
+  // shifted by a hash of its number (mixBits(0) = 0: a grid of <= T cells is exactly dense), so
+  // that cells far apart share a bucket at random rather than on a lattice (a power-of-two X
+  // would otherwise stack whole z-layers into one bucket). Against a plain hash of (x, y, z)
+  // (SmallVCM's, after Teschner et al. 2003, "Optimized Spatial Hashing for Collision Detection
+  // of Deformable Objects", or mixBits of it) on the benchmark's scene: 1.6x faster queries at
+  // the build radius, 2-3x at 3x. Unsigned overflow of lin (outliers) only wraps: still a
+  // function of the cell.
   uint32_t bucketOf(int32_t x, int32_t y, int32_t z) const {
-    uint64_t key = uint64_t(uint32_t(x)) * 0x9e3779b97f4a7c15ull ^
-                   uint64_t(uint32_t(y)) * 0xc2b2ae3d27d4eb4full ^
-                   uint64_t(uint32_t(z)) * 0x165667b19e3779f9ull;
-    return uint32_t(mixBits(key)) & bucketMask_;
+    uint64_t lin = uint64_t(x) + dimX_ * (uint64_t(y) + dimY_ * uint64_t(z));
+    return uint32_t(lin + mixBits(lin >> tableShift_)) & bucketMask_;
   }
   // The cells a query (p, r) must read; false when no point can lie within r of p.
   bool cellBox(const Point3f& p, float r, CellBox* box) const;
-  // Scratch-free path for queries covering more cells than the table has buckets.
+  // Visits the points of entries [e, end) within sqrt(r2) of p, in order. The test is
+  // branchless (hits are compacted into a small buffer, then visited): about one candidate in
+  // five passes, a branch on it mispredicts often, and removing it made queries ~30% faster.
   template <class F>
-  void scanAll(const Point3f& p, float r2, F& visit) const {
-    for (const Entry& e : entries_)
-      if (distanceSquared(e.p, p) <= r2) visit(size_t(e.index));
+  static void scanRun(const Entry* e, const Entry* end, const Point3f& p, float r2, F& visit) {
+    constexpr ptrdiff_t Chunk = 32;
+    uint32_t hits[Chunk];
+    while (e != end) {
+      const Entry* stop = end - e > Chunk ? e + Chunk : end;
+      int n = 0;
+      for (; e != stop; ++e) {
+        hits[n] = e->index;
+        n += distanceSquared(e->p, p) <= r2;
+      }
+      for (int k = 0; k < n; ++k) visit(size_t(hits[k]));
+    }
   }
 
   Options options_;
   std::vector<Entry> entries_;         // points in bucket order, by index within a bucket
   std::vector<uint32_t> bucketStart_;  // bucket b holds entries_[bucketStart_[b], [b + 1])
   uint32_t bucketMask_ = 0;
+  int tableShift_ = 0;                 // log2 of the table size
+  uint64_t dimX_ = 1, dimY_ = 1;       // cells along x and y
   Point3f origin_;                     // lower corner of the finite points' bounds
   Point3f boundsMax_;
   float invCellSize_ = 1;
@@ -115,14 +141,15 @@ void RangeGrid::query(const Point3f& p, float r, F&& visit) const {
   const uint64_t buckets = uint64_t(bucketMask_) + 1;
   uint64_t cells = 1;
   for (int a = 0; a < 3 && cells <= buckets; ++a) cells *= uint64_t(box.hi[a] - box.lo[a] + 1);
-  if (cells > buckets) {
-    scanAll(p, r2, visit);
+  if (cells > buckets) {  // wider than the table: every bucket, once
+    scanRun(entries_.data(), entries_.data() + entries_.size(), p, r2, visit);
     return;
   }
 
   // The buckets of the box's cells, sorted and unique: collisions between cells of one query
   // cannot report a point twice, and ascending buckets read entries_ front to back. A query of
-  // the build radius covers <= 27 cells, so the stack buffer only overflows for wide queries.
+  // the build radius covers <= 27 cells (cell = 2 radius; <= 64 for cell = radius), so the stack
+  // buffer only overflows for queries several times wider.
   constexpr size_t StackCells = 256;
   uint32_t stackBuf[StackCells];
   std::vector<uint32_t> heapBuf;
@@ -138,11 +165,12 @@ void RangeGrid::query(const Point3f& p, float r, F&& visit) const {
   std::sort(list, list + n);
   n = size_t(std::unique(list, list + n) - list);
 
-  for (size_t k = 0; k < n; ++k) {
-    const Entry* e = entries_.data() + bucketStart_[list[k]];
-    const Entry* end = entries_.data() + bucketStart_[list[k] + 1];
-    for (; e != end; ++e)
-      if (distanceSquared(e->p, p) <= r2) visit(size_t(e->index));
+  // Consecutive buckets are one run of entries_ (bucket b ends where b + 1 starts).
+  for (size_t k = 0; k < n;) {
+    uint32_t first = list[k], last = list[k];
+    while (++k < n && list[k] == last + 1) ++last;
+    scanRun(entries_.data() + bucketStart_[first], entries_.data() + bucketStart_[last + 1], p,
+            r2, visit);
   }
 }
 

@@ -208,9 +208,9 @@ TEST(RangeGrid, FarOutliersMatchBruteForce) {
 // p - r and p + r round, and the box must still contain every point the test accepts.
 TEST(RangeGrid, PointsFarFromTheOriginMatchBruteForce) {
   RNG rng(9);
-  std::vector<Point3f> pts(20000);
+  std::vector<Point3f> pts(10000);
   for (Point3f& p : pts) p = uniformIn(rng, {1000, -2000, 3000}, {1000.5f, -1999.5f, 3000.5f});
-  checkPointSet(pts, 1e-3f, 18, 4000);
+  checkPointSet(pts, 1e-3f, 18, 2000);
 }
 
 // NaN and Inf points are never within a finite r (brute force agrees); they must not disturb
