@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "integrator_benchmark.h"
 #include "mesh_scene.h"
 #include "scene_benchmark.h"
 
@@ -250,6 +251,14 @@ int main(int argc, char** argv) {
     printTable(results);
     for (const SceneBenchmarkResult& r : results)
       if (r.name == "cornell-box") printPbrtComparison(r, !flags.quick);
+    if (wanted(flags, "cornell-box") && fs::exists(cornell)) {
+      RenderOptions o;
+      o.resolution = flags.quick ? Point2i{128, 128} : Point2i{512, 512};
+      o.spp = flags.quick ? 4 : 8;
+      o.quiet = true;
+      o.threads = flags.settings.threads;
+      runBidirectionalComparison("cornell-box", cornell.string(), o);
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pathlab_bench: %s\n", e.what());

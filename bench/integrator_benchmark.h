@@ -1,0 +1,17 @@
+// The bidirectional integrators side by side on one scene at the same maxdepth (make bench):
+// samples (= iterations x pixels for vcm) per second of bdpt and vcm, vcm's merges per second and
+// light-vertex store, and the cost of a vcm sample relative to a bdpt sample (docs/vcm.md asks
+// for at most 2x on the Cornell box). Both renders come from the same run, one after the other.
+#pragma once
+
+#include <string>
+
+#include "render/render_options.h"
+
+namespace pathlab::bench {
+
+// Renders `scenePath` with bdpt and with vcm (options' resolution/spp) and prints a small table.
+void runBidirectionalComparison(const std::string& name, const std::string& scenePath,
+                                RenderOptions options);
+
+}  // namespace pathlab::bench
