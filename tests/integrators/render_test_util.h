@@ -24,6 +24,7 @@ inline RenderResult renderDescription(const SceneDescription& desc, const Render
   RenderControl control;
   control.progress = false;
   control.threads = opt.threads;
+  control.timeBudget = opt.timeBudget;
   RenderResult r;
   integrator->render(*scene, control, r.stats);
   r.image = scene->film->image(scene->film->lightPathSplatScale());

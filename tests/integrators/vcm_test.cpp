@@ -172,6 +172,21 @@ TEST(VcmAgreement, MergingEstimatorsAgreeWithBdpt) {
   }
 }
 
+// Fewer light paths than pixels (camera paths share light paths for their connections; the
+// light-tracing splats and the camera-side densities are rescaled): still the same image.
+TEST(VcmAgreement, FewerLightPathsThanPixelsAgreeWithBdpt) {
+  constexpr int K = 16;
+  for (int i : {0, 5}) {  // diffuse box; thin lens (t = 0 and t = 1)
+    const auto sc = scenes()[size_t(i)];
+    test::BlockStats bdpt = test::agreement::renderK(sc.text, "bdpt", K);
+    test::BlockStats vcm = test::agreement::renderK(
+        sc.text, "vcm", K, {{"radius", "0.03"}, {"lightpathsperiteration", "300"}});
+    double rel;
+    test::agreement::compare(bdpt, vcm, std::string(sc.name) + ": bdpt vs vcm (300 light paths)",
+                             &rel);
+  }
+}
+
 // ---- Shared code: vcm without merging is BDPT ----
 
 TEST(Vcm, WithoutMergingIsBdptBitForBit) {
