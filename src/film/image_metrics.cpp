@@ -1,5 +1,8 @@
 #include "film/image_metrics.h"
 
+#include <algorithm>
+#include <functional>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -68,7 +71,9 @@ ImageDiff compareImages(const Image& test, const Image& refIn, int block, const 
   int w = test.width(), h = test.height();
 
   // Per-pixel metrics and means, over pixels finite in both images.
-  double se = 0, rel = 0, sumT[3] = {0, 0, 0}, sumR[3] = {0, 0, 0};
+  double se = 0, rel = 0, seClamped = 0, sumT[3] = {0, 0, 0}, sumR[3] = {0, 0, 0};
+  std::vector<double> pixelSe;  // per pixel, for the share of the largest errors
+  pixelSe.reserve(size_t(w) * h);
   long long n = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -78,16 +83,31 @@ ImageDiff compareImages(const Image& test, const Image& refIn, int block, const 
       if (!fr) ++d.nonFiniteRef;
       if (!ft || !fr) continue;
       ++n;
+      double pse = 0;
       for (int c = 0; c < 3; ++c) {
         double diff = double(t[c]) - r[c];
+        double dc = std::min(double(t[c]), ClampValue) - std::min(double(r[c]), ClampValue);
+        seClamped += dc * dc;
+        pse += diff * diff;
         se += diff * diff;
         rel += diff * diff / (double(r[c]) * r[c] + RelMseEpsilon);
         sumT[c] += t[c];
         sumR[c] += r[c];
       }
+      pixelSe.push_back(pse);
     }
   if (n == 0) throw InputError("no pixel is finite in both images");
   d.rmse = std::sqrt(se / (3.0 * n));
+  d.rmseClamped = std::sqrt(seClamped / (3.0 * n));
+  if (se > 0) {
+    // The squared error of the 0.1% of pixels that err most (at least one pixel).
+    size_t top = std::max<size_t>(1, pixelSe.size() / 1000);
+    std::nth_element(pixelSe.begin(), pixelSe.begin() + (top - 1), pixelSe.end(),
+                     std::greater<double>());
+    double topSe = 0;
+    for (size_t i = 0; i < top; ++i) topSe += pixelSe[i];
+    d.topErrorShare = topSe / se;
+  }
   d.relMse = rel / (3.0 * n);
   for (int c = 0; c < 3; ++c) {
     d.meanTest[c] = float(sumT[c] / n);
@@ -142,6 +162,10 @@ std::string formatImageDiff(const ImageDiff& d, const std::string& testName,
   s += "\n";
   s += fmt::format("  RMSE            {:.6g}\n", d.rmse);
   s += fmt::format("  relMSE          {:.6g}   (epsilon {:g})\n", d.relMse, RelMseEpsilon);
+  s += fmt::format("  RMSE clamped    {:.6g}   (values clamped to {:g})\n", d.rmseClamped,
+                   ClampValue);
+  s += fmt::format("  top 0.1% share  {:.4f}   (of the squared error, from the 0.1% worst pixels)\n",
+                   d.topErrorShare);
   s += fmt::format("  mean test       {:.6g} {:.6g} {:.6g}\n", d.meanTest.r, d.meanTest.g,
                    d.meanTest.b);
   s += fmt::format("  mean reference  {:.6g} {:.6g} {:.6g}\n", d.meanRef.r, d.meanRef.g,

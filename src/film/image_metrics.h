@@ -4,6 +4,7 @@
 //  - relMse: mean of (t - r)^2 / (r^2 + RelMseEpsilon), RelMseEpsilon = 1e-2 — the "relative
 //    MSE" of pbrt-v4's imgtool and of the rendering literature (e.g. Rousselle et al. 2011), where
 //    the epsilon keeps near-black reference pixels from dominating.
+//  - rmseClamped, topErrorShare: see below; they tell fireflies from noise.
 //  - meanRatio: per channel mean(test) / mean(ref): a biased estimator shows up here first.
 //  - blockMeanRelDiff: both images averaged over blockSize^2 blocks (edge blocks use the pixels
 //    they have), then the mean over blocks and channels of |t_b - r_b| / r_b. Block means cancel
@@ -23,6 +24,9 @@ namespace pathlab {
 
 inline constexpr double RelMseEpsilon = 1e-2;
 inline constexpr double BlockDarkFraction = 1e-4;
+// rmseClamped compares min(value, ClampValue): the error without the outliers' magnitude (an
+// estimator whose plain RMSE is decided by a few fireflies shows a much lower clamped RMSE).
+inline constexpr double ClampValue = 1.0;
 
 struct ImageDiff {
   int width = 0, height = 0;        // of the test image (the compared size)
@@ -32,6 +36,8 @@ struct ImageDiff {
   std::string filterName;           // the pixel filter used to resample ref ("" = area average)
   double rmse = 0;
   double relMse = 0;
+  double rmseClamped = 0;    // RMSE of values clamped to ClampValue
+  double topErrorShare = 0;  // share of the squared error from the 0.1% of pixels erring most
   RGB meanTest, meanRef, meanRatio;
   double blockMeanRelDiff = 0;
   int blockSize = 0;

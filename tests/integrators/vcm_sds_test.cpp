@@ -1,0 +1,60 @@
+// The case vertex merging exists for (docs/vcm.md, "Why merging"): scenes/sds-glass, a bulb inside
+// a smooth glass lamp cover and a glass ornament on a table. The table seen through the ornament
+// is reached only by paths E S S D S S L, which BDPT can sample only with s = 0 (a camera path
+// finding the bulb through two layers of glass): its error there is a few huge outliers. At equal
+// time, against the long reference scenes/sds-glass/reference.exr (rendered by
+// scenes/sds-glass/make-reference.sh), vcm's plain RMSE is below both the path tracer's and
+// BDPT's on every seed, with a margin; the ratios are printed (the acceptance figures with longer
+// renders are in docs/vcm.md).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "film/image.h"
+#include "film/image_metrics.h"
+#include "render_test_util.h"
+
+namespace pathlab {
+namespace {
+
+std::string sceneDir() { return std::string(PATHLAB_SOURCE_DIR) + "/scenes/sds-glass"; }
+
+ImageDiff renderAndCompare(const std::string& integrator, uint64_t seed, double seconds,
+                           const Image& ref, int* spp) {
+  RenderOptions opt;
+  opt.integrator = integrator;
+  opt.maxDepth = 10;
+  opt.seed = seed;
+  opt.timeBudget = seconds;
+  test::RenderResult r = test::renderFile(sceneDir() + "/scene.pbrt", opt);
+  *spp = r.stats.sppDone;
+  return compareImages(r.image, ref);
+}
+
+TEST(VcmSds, EqualTimeVcmBeatsPathAndBdptOnEverySeed) {
+  Image ref = readImage(sceneDir() + "/reference.exr");
+  // The scene's own 128x128: at lower resolutions the light pass holds fewer light paths and a
+  // handful of pixels (the lamp's highlights in the ornament, sampled by s = 0 in every method)
+  // decide the RMSE of every integrator alike.
+  const double seconds = 4;
+  for (uint64_t seed : {1, 2, 3}) {
+    int sppPath, sppBdpt, sppVcm;
+    ImageDiff path = renderAndCompare("path", seed, seconds, ref, &sppPath);
+    ImageDiff bdpt = renderAndCompare("bdpt", seed, seconds, ref, &sppBdpt);
+    ImageDiff vcm = renderAndCompare("vcm", seed, seconds, ref, &sppVcm);
+    std::printf("seed %d, %.0f s each: RMSE path %.4f (%d spp), bdpt %.4f (%d), vcm %.4f (%d): "
+                "vcm/path %.2f, vcm/bdpt %.2f; top-0.1%% share of the squared error: bdpt %.2f, vcm %.2f\n",
+                int(seed), seconds, path.rmse, sppPath, bdpt.rmse, sppBdpt, vcm.rmse, sppVcm,
+                vcm.rmse / path.rmse, vcm.rmse / bdpt.rmse, bdpt.topErrorShare, vcm.topErrorShare);
+    EXPECT_LT(vcm.rmse, 0.75 * path.rmse) << "seed " << seed;
+    EXPECT_LT(vcm.rmse, 0.75 * bdpt.rmse) << "seed " << seed;
+    // BDPT's error is outliers (the s = 0 fireflies): a thousandth of its pixels carry a third
+    // or more of its squared error (Gaussian noise of the same RMSE: ~1%), far more than vcm's.
+    EXPECT_GT(bdpt.topErrorShare, 0.3) << "seed " << seed;
+    EXPECT_GT(bdpt.topErrorShare, 1.5 * vcm.topErrorShare) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace pathlab
