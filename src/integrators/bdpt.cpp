@@ -1,7 +1,6 @@
 #include "integrators/bdpt.h"
 
-#include <filesystem>
-
+#include "integrators/technique_sink.h"
 #include "path/bidir_subpaths.h"
 #include "render/bad_samples.h"
 #include "render/path_log.h"
@@ -44,11 +43,7 @@ void BdptIntegrator::render(const Scene& scene, RenderControl& control, RenderSt
         *scene.film, std::min(settings_.techniquesMaxLength, settings_.maxDepth + 1));
   CameraPathIntegrator::render(scene, control, stats);
   if (images) {
-    std::string dir = settings_.techniquesDir;
-    if (dir.empty()) {
-      dir = std::filesystem::path(scene.outputFile).parent_path().string();
-      if (dir.empty()) dir = ".";
-    }
+    std::string dir = techniquesDirectory(settings_.techniquesDir, scene.outputFile);
     written_ = techniques_->write(dir, scene.film->lightPathSplatScale(),
                                   settings_.writeWeighted, settings_.writeUnweighted);
     techniques_.reset();
@@ -82,25 +77,9 @@ RGB BdptIntegrator::trace(const Scene& scene, const Ray& ray, Sampler& sampler,
   RandomWalk lightWalk(lightVertices, {maxLight, settings_.rrStartDepth, settings_.mis});
 
   const ConnectionContext ctx{scene, *camera_, settings_.mis};
-  Film& film = *scene.film;
-  const bool record = techniques_ && sample;
   RGB L(0.f);
-  // Adds one technique's contribution: splats go to the film (t <= 1), the rest is returned.
-  auto add = [&](int s, int t, const TechniqueContribution& c) {
-    if (c.L.isBlack()) return;
-    if (counters.log) logTechnique(*counters.log, s, t, c);
-    // Bad splats are dropped and counted like bad camera samples (render/bad_samples.h).
-    if (SampleDefect d = sampleDefect(c.Lw); d != SampleDefect::None) {
-      ++(d == SampleDefect::Negative ? counters.negativeSamples : counters.nanSamples);
-      return;
-    }
-    if (c.splat) film.addSplat(c.pRaster, c.Lw);
-    else L += c.Lw;
-    if (record && techniques_->covers(s, t)) {
-      if (c.splat) techniques_->addSplat(s, t, c.pRaster, c.Lw, c.L);
-      else techniques_->addSample(s, t, sample->pixel, sample->camera.filterWeight, c.Lw, c.L);
-    }
-  };
+  // Splats go to the film (t <= 1), the rest is returned.
+  const TechniqueSink add{*scene.film, counters, &L, sample ? techniques_.get() : nullptr, sample};
 
   // Sample layout: path/bidir_sample_layout.h.
   const BidirSampleLayout layout{camera_->thinLens()};

@@ -6,11 +6,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <mutex>
 
 #include "core/float_mode.h"
 #include "integrators/bdpt.h"
+#include "integrators/technique_sink.h"
 #include "path/bidir_subpaths.h"
 #include "render/bad_samples.h"
 #include "render/path_log.h"
@@ -120,11 +120,7 @@ void VcmIntegrator::render(const Scene& scene, RenderControl& control, RenderSta
                   total.queries > 0 ? double(total.merges) / double(total.queries) : 0.0);
 
   if (settings_.writeTechniques) {
-    std::string dir = settings_.techniquesDir;
-    if (dir.empty()) {
-      dir = std::filesystem::path(scene.outputFile).parent_path().string();
-      if (dir.empty()) dir = ".";
-    }
+    std::string dir = techniquesDirectory(settings_.techniquesDir, scene.outputFile);
     float splat = scene.film->lightPathSplatScale();
     if (settings_.connections())
       written_ = connectionImages_->write(dir, splat, true, false, "vcm_connect");
@@ -185,19 +181,9 @@ void VcmIntegrator::traceLightPaths(const Scene& scene, int iteration, RenderSta
     FlushDenormalsScope denormalsAreZero;
     ThreadState& ts = threadState.local();
     PathCounters counters;
-    // Light tracing (t = 1) and lens crossings (t = 0) splat at once; bad values are dropped
-    // and counted like bad camera samples.
-    auto splat = [&](int s, int t, const TechniqueContribution& c) {
-      if (c.L.isBlack()) return;
-      RGB v = c.Lw * splatScale_;
-      if (SampleDefect d = sampleDefect(v); d != SampleDefect::None) {
-        ++(d == SampleDefect::Negative ? counters.negativeSamples : counters.nanSamples);
-        return;
-      }
-      film.addSplat(c.pRaster, v);
-      if (connectionImages_ && connectionImages_->covers(s, t))
-        connectionImages_->addSplat(s, t, c.pRaster, v, c.L * splatScale_);
-    };
+    // Light tracing (t = 1) and lens crossings (t = 0) splat at once.
+    const TechniqueSink splat{film, counters, nullptr, connectionImages_.get(), nullptr,
+                              splatScale_};
     for (long b = range.begin(); b != range.end(); ++b) {
       const long end = std::min(lightPaths_, (b + 1) * LightPathBlock);
       for (long l = b * LightPathBlock; l < end; ++l) {
@@ -260,19 +246,9 @@ RGB VcmIntegrator::trace(const Scene& scene, const Ray& ray, Sampler& sampler,
       static_cast<PathVertex*>(scratch.alloc(sizeof(PathVertex) * maxCamera, alignof(PathVertex)));
   RandomWalk cameraWalk(camera, {maxCamera, settings_.rrStartDepth, mis_});
   const ConnectionContext ctx{scene, *camera_, mis_};
-  const bool record = sample && connectionImages_;
   RGB L(0.f);
-  auto add = [&](int s, int t, const TechniqueContribution& c) {
-    if (c.L.isBlack()) return;
-    if (counters.log) logTechnique(*counters.log, s, t, c);
-    if (SampleDefect d = sampleDefect(c.Lw); d != SampleDefect::None) {
-      ++(d == SampleDefect::Negative ? counters.negativeSamples : counters.nanSamples);
-      return;
-    }
-    L += c.Lw;
-    if (record && connectionImages_->covers(s, t))
-      connectionImages_->addSample(s, t, sample->pixel, sample->camera.filterWeight, c.Lw, c.L);
-  };
+  const TechniqueSink add{*scene.film, counters, &L, sample ? connectionImages_.get() : nullptr,
+                          sample};
 
   // The camera subpath, with BDPT's sample layout (path/bidir_sample_layout.h): dimensions 4-10
   // belong to the pixel's light subpath, which the light pass traced.

@@ -87,21 +87,27 @@ double expectedImageMean(double r) {
   return 0.5 / M_PI * sum / 64;
 }
 
+// The mean over the image (and channels) of K renders of kPointOverPlane with seeds seed0 ..
+// seed0 + K - 1, and its standard error from their spread.
+std::pair<double, double> imageMeanOverSeeds(int K, int iterations, uint64_t seed0,
+                                             std::vector<std::pair<std::string, std::string>> set) {
+  double s = 0, s2 = 0;
+  for (int k = 0; k < K; ++k) {
+    RenderResult res = render(kPointOverPlane, "", iterations, seed0 + k, set);
+    double m = 0;
+    for (int c = 0; c < 3; ++c) m += test::channelMean(res.image, c).mean / 3;
+    s += m;
+    s2 += m * m;
+  }
+  double mean = s / K;
+  return {mean, std::sqrt(std::max(0.0, s2 / K - mean * mean) / (K - 1))};
+}
+
 TEST(VcmDensityEstimation, PointLightOverPlaneConvergesToTheDiskAverage) {
   const double exact = expectedImageMean(0);
   for (double r : {0.5, 0.25, 0.1}) {
     const double expected = expectedImageMean(r);
-    // K independent renders: the image mean's standard error from their spread.
-    const int K = 6;
-    double s = 0, s2 = 0;
-    for (int k = 0; k < K; ++k) {
-      RenderResult res = render(kPointOverPlane, "", 4, 100 + k, {{"radius", std::to_string(r)}});
-      double m = 0;
-      for (int c = 0; c < 3; ++c) m += test::channelMean(res.image, c).mean / 3;
-      s += m;
-      s2 += m * m;
-    }
-    double mean = s / K, se = std::sqrt(std::max(0.0, s2 / K - mean * mean) / (K - 1));
+    auto [mean, se] = imageMeanOverSeeds(6, 4, 100, {{"radius", std::to_string(r)}});
     std::printf("r = %.2f: image mean %.6f +- %.6f, disk average %.6f, exact %.6f (bias %.2f%%)\n",
                 r, mean, se, expected, exact, 100 * (expected / exact - 1));
     EXPECT_NEAR(mean, expected, 4 * se + 1e-3 * expected) << "r = " << r;
@@ -127,18 +133,9 @@ TEST(VcmDensityEstimation, ProgressiveRadiusBiasFallsWithIterations) {
     double predicted = 0;
     for (int i = 1; i <= iterations; ++i)
       predicted += expectedImageMean(0.5 * std::pow(double(i), -0.25)) / iterations;
-    const int K = 4;
-    double s = 0, s2 = 0;
-    for (int k = 0; k < K; ++k) {
-      RenderResult res = render(kPointOverPlane, "", iterations, 200 + k,
-                                {{"radius", "0.5"}, {"alpha", "0.5"},
-                                 {"lightpathsperiteration", "50000"}});
-      double m = 0;
-      for (int c = 0; c < 3; ++c) m += test::channelMean(res.image, c).mean / 3;
-      s += m;
-      s2 += m * m;
-    }
-    double mean = s / K, se = std::sqrt(std::max(0.0, s2 / K - mean * mean) / (K - 1));
+    auto [mean, se] = imageMeanOverSeeds(
+        4, iterations, 200,
+        {{"radius", "0.5"}, {"alpha", "0.5"}, {"lightpathsperiteration", "50000"}});
     std::printf("%d iterations: image mean %.6f +- %.6f, predicted %.6f (bias %.2f%%), exact %.6f\n",
                 iterations, mean, se, predicted, 100 * (predicted / exact - 1), exact);
     EXPECT_NEAR(mean, predicted, 4 * se + 1e-3 * predicted) << iterations << " iterations";
