@@ -60,6 +60,14 @@ class RangeGrid {
   void query(const Point3f& p, float r, F&& visit) const;
 
   size_t size() const { return entries_.size(); }
+  // The original indices in the grid's storage order. A caller that keeps per-point data can
+  // store it in this order and build again: queries then read that data front to back within a
+  // run instead of at random (VCM's light-vertex store; one cache miss less per candidate).
+  std::vector<uint32_t> storageOrder() const {
+    std::vector<uint32_t> order(entries_.size());
+    for (size_t i = 0; i < entries_.size(); ++i) order[i] = entries_[i].index;
+    return order;
+  }
   size_t memoryBytes() const {
     return sizeof(*this) + entries_.capacity() * sizeof(Entry) +
            bucketStart_.capacity() * sizeof(uint32_t);
