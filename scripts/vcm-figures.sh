@@ -20,6 +20,8 @@ for I in path bdpt vcm; do
   $P convert "$OUT/sds-$I.exr" "docs/images/sds-$I.png" --exposure 2
 done
 $P convert scenes/sds-glass/reference.exr docs/images/sds-reference.png --exposure 2
-$P render $S --spp 256 --seed "$SEED" --write-techniques "$OUT/techniques" -o "$OUT/sds-vcm-256.exr" --quiet
+# Length 6 holds the SDS paths E S S D S S L (merged at D, x_3).
+$P render $S --spp 256 --seed "$SEED" --write-techniques "$OUT/techniques" \
+  --set techniquesmaxlength=6 -o "$OUT/sds-vcm-256.exr" --quiet
 cp "$OUT/techniques/vcm_merge_techniques_weighted.png" docs/images/vcm-merge-techniques-sds.png
 cp "$OUT/techniques/vcm_connect_techniques_weighted.png" docs/images/vcm-connect-techniques-sds.png

@@ -40,24 +40,28 @@ struct ThreadState {
 
 }  // namespace
 
-CameraPathIntegrator::CameraSampleResult CameraPathIntegrator::traceCameraSample(
-    const Scene& scene, Point2i pixel, int index, Sampler& sampler, ScratchBuffer& scratch,
-    PathCounters& counters) const {
+CameraSample drawCameraSample(const Film& film, Sampler& sampler, Point2i pixel, int index) {
   sampler.startPixelSample(pixel, index, 0);
-  // Dimensions 0-1: filter offset (importance-sampled, pbrt-v4 §8.8); 2-3: lens.
-  FilterSample fs = scene.film->filter().sample(sampler.getPixel2D());
+  FilterSample fs = film.filter().sample(sampler.getPixel2D());
   CameraSample cs;
   cs.pFilm = {pixel.x + 0.5f + fs.p.x, pixel.y + 0.5f + fs.p.y};
   cs.pLens = sampler.get2D();
   cs.filterWeight = fs.weight;
+  return cs;
+}
+
+CameraPathIntegrator::CameraSampleResult CameraPathIntegrator::traceCameraSample(
+    const Scene& scene, Point2i pixel, int index, Sampler& sampler, ScratchBuffer& scratch,
+    PathCounters& counters) const {
+  const CameraSample cs = drawCameraSample(*scene.film, sampler, pixel, index);
   CameraSampleResult r;
-  r.filterWeight = fs.weight;
+  r.filterWeight = cs.filterWeight;
   std::optional<CameraRay> cr = scene.camera->generateRay(cs);
   if (counters.log) {
     counters.log->add("camera sample: pixel ({}, {}) index {} film ({:.9g}, {:.9g}) lens ({:.9g}, "
                       "{:.9g}) filter weight {:.9g}",
                       pixel.x, pixel.y, index, cs.pFilm.x, cs.pFilm.y, cs.pLens.x, cs.pLens.y,
-                      fs.weight);
+                      cs.filterWeight);
     if (cr)
       counters.log->add("camera ray: o {} d {} weight {}", str(cr->ray.o), str(cr->ray.d),
                         str(cr->weight));

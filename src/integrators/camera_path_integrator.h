@@ -17,6 +17,11 @@ struct PixelSample {
   CameraSample camera;  // raster position, lens sample, filter weight
 };
 
+// Positions the sampler at (pixel, index) and draws the camera sample from dimensions 0-1 (the
+// filter offset, importance-sampled: pbrt-v4 §8.8) and 2-3 (the lens); docs/dimensions.md. Every
+// loop that traces camera rays (this one, SPPM's camera pass) uses it, so all see the same rays.
+CameraSample drawCameraSample(const Film& film, Sampler& sampler, Point2i pixel, int index);
+
 class CameraPathIntegrator : public Integrator {
  public:
   void render(const Scene& scene, RenderControl& control, RenderStats& stats) override;

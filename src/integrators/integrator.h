@@ -20,6 +20,14 @@ class Integrator {
   virtual ~Integrator() = default;
   // Renders into scene.film. Must honour control.stop and control.timeBudget, fill stats.
   virtual void render(const Scene& scene, RenderControl& control, RenderStats& stats) = 0;
+
+  // State beyond the film that a resumed render needs (render/checkpoint.h), e.g. SPPM's
+  // per-pixel photon statistics. checkpointState() is called between passes (from
+  // control.passCompleted) and after render(); restoreCheckpointState() before render(), with
+  // the bytes checkpointState() returned. Integrators whose whole state is the film keep the
+  // empty defaults.
+  virtual std::string checkpointState() const { return {}; }
+  virtual void restoreCheckpointState(const std::string& bytes) {}
 };
 
 // Declared parameters, so `--set key=value` can be typed without guessing and unknown keys get a

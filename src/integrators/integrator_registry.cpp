@@ -6,6 +6,7 @@
 #include "integrators/integrator.h"
 #include "integrators/light_tracer.h"
 #include "integrators/path_integrator.h"
+#include "integrators/sppm.h"
 #include "integrators/vcm.h"
 
 namespace pathlab {
@@ -85,6 +86,13 @@ const std::vector<IntegratorInfo>& integratorRegistry() {
        "progressive photon mapping: merging at the first non-specular camera vertex",
        photonParams,
        [](const ParamSet& p, const SourceLoc& l) { return VcmIntegrator::create(VcmMode::Ppm, p, l); }},
+      {"sppm",
+       "stochastic progressive photon mapping (Hachisuka and Jensen 2009), pbrt-v4's SPPM",
+       {{"maxdepth", "integer", "maximum number of scattering events (default 5)"},
+        {"photonsperiteration", "integer", "photons per iteration (default -1: one per pixel)"},
+        {"radius", "float", "initial search radius of every pixel, world units (default 1)"},
+        {"seed", "integer", "photon sequence seed, combined with the sampler's (default 0)"}},
+       SppmIntegrator::create},
       {"normals",
        "shading normal at the first hit, mapped to [0,1]",
        {},

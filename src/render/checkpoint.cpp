@@ -73,7 +73,7 @@ uint64_t hashBytes(const char* data, size_t n) {
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const CheckpointIdentity& id, const Film& film,
-                     const RenderStats& stats) {
+                     const RenderStats& stats, const std::string& integratorState) {
   Writer w;
   w.putRaw(Magic);
   w.put(CheckpointVersion);
@@ -98,12 +98,14 @@ void writeCheckpoint(const std::string& path, const CheckpointIdentity& id, cons
   std::string state = film.state();
   w.put(uint64_t(state.size()));
   w.putRaw(state);
+  w.put(uint64_t(integratorState.size()));
+  w.putRaw(integratorState);
   w.put(hashBytes(w.bytes().data(), w.bytes().size()));
   writeFileAtomic(path, w.bytes());
 }
 
 RenderStats readCheckpoint(const std::string& path, const CheckpointIdentity& expected,
-                           Film& film) {
+                           Film& film, std::string* integratorState) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open checkpoint '" + path + "': " + std::strerror(errno));
   std::stringstream ss;
@@ -177,6 +179,7 @@ RenderStats readCheckpoint(const std::string& path, const CheckpointIdentity& ex
   stats.renderSeconds = r.get<double>();
   uint64_t stateSize = r.get<uint64_t>();
   std::string state = r.getRaw(stateSize);
+  *integratorState = r.getRaw(r.get<uint64_t>());
   try {
     film.setState(state);
   } catch (const InputError& e) {

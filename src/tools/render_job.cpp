@@ -117,7 +117,9 @@ RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& 
   const std::string checkpointFile =
       !options.checkpointFile.empty() ? options.checkpointFile : options.resumeFile;
   if (!options.resumeFile.empty()) {
-    result.stats = readCheckpoint(options.resumeFile, id, *scene->film);
+    std::string integratorState;
+    result.stats = readCheckpoint(options.resumeFile, id, *scene->film, &integratorState);
+    integrator->restoreCheckpointState(integratorState);
     result.resumedAtSpp = result.stats.sppDone;
     result.resumed = true;
   }
@@ -128,7 +130,7 @@ RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& 
       if (std::chrono::duration<double>(now - lastCheckpoint).count() < options.checkpointEvery)
         return;
       try {
-        writeCheckpoint(checkpointFile, id, *scene->film, stats);
+        writeCheckpoint(checkpointFile, id, *scene->film, stats, integrator->checkpointState());
         ++result.checkpointsWritten;
       } catch (const InputError& e) {  // keep rendering; the final write reports it again
         warning(std::string(e.what()) + " (checkpoint; the render continues)");
@@ -144,7 +146,8 @@ RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& 
   std::string checkpointError;
   if (!checkpointFile.empty()) {
     try {
-      writeCheckpoint(checkpointFile, id, *scene->film, result.stats);
+      writeCheckpoint(checkpointFile, id, *scene->film, result.stats,
+                      integrator->checkpointState());
       ++result.checkpointsWritten;
       result.checkpointFile = checkpointFile;
     } catch (const InputError& e) {
