@@ -39,6 +39,12 @@ void warning(const std::string& message) {
   std::fprintf(stderr, "%s\n", message.c_str());
 }
 
+void note(const std::string& message) {
+  std::lock_guard<std::mutex> lock(gWarnMutex);
+  if (gQuiet) return;
+  std::fprintf(stderr, "note: %s\n", message.c_str());
+}
+
 int warningCount() { return gWarnings.load(); }
 void setWarningsQuiet(bool quiet) { gQuiet = quiet; }
 void setWarningSink(std::function<void(const std::string&)> sink) {

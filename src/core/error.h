@@ -33,6 +33,10 @@ void warning(const SourceLoc& loc, const std::string& message);
 void warning(const std::string& message);
 int warningCount();
 void setWarningsQuiet(bool quiet);
+// Prints "note: message" to stderr: information about what the program did on the user's behalf
+// (e.g. integrator parameters dropped by --integrator), not a problem with the input, so it is
+// not counted as a warning. Silenced like warnings.
+void note(const std::string& message);
 
 // While set, every warning's full text ("file:line:col: warning: message") goes to `sink` instead
 // of stderr (still counted); an empty function restores printing. Calls are serialized. For tests

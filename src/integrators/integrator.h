@@ -52,8 +52,12 @@ const IntegratorInfo* findIntegrator(const std::string& name);
 // path tracer as fallback (pbrt-v4 would error; we keep rendering and say so).
 std::unique_ptr<Integrator> createIntegrator(const SceneEntity& entity);
 
-// The integrator entity to run: the scene file's, replaced by --integrator (whose parameters
-// then start empty), with --maxdepth and --set applied. Throws InputError for unknown names/keys.
+// The integrator entity to run, named by what actually runs: the scene file's, or --integrator's.
+// Switching integrators (or falling back to "path" for an integrator pathlab does not have, with a
+// warning) keeps the scene's Integrator parameters that the running one declares — maxdepth
+// first of all, so a comparison compares the same light transport — and drops the rest with one
+// note naming them. Then --maxdepth and --set are applied. Throws InputError for an unknown
+// --integrator or --set key.
 SceneEntity resolveIntegratorEntity(const SceneEntity& fromFile, const RenderOptions& options);
 
 // Applies `--set key=value` to an integrator's parameters using the declared types. Throws

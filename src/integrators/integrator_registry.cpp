@@ -130,18 +130,39 @@ std::unique_ptr<Integrator> createIntegrator(const SceneEntity& entity) {
 SceneEntity resolveIntegratorEntity(const SceneEntity& fromFile, const RenderOptions& opt) {
   SceneEntity e = fromFile;
   if (e.name.empty()) e.name = "path";
-  if (!opt.integrator.empty()) {
-    if (!findIntegrator(opt.integrator)) {
-      std::string known;
-      for (const auto& i : integratorRegistry()) known += (known.empty() ? "" : ", ") + i.name;
-      throw InputError("--integrator " + opt.integrator + ": unknown integrator (known: " +
-                       known + ")");
-    }
-    if (opt.integrator != e.name) e.params = ParamSet();
-    e.name = opt.integrator;
+  if (!opt.integrator.empty() && !findIntegrator(opt.integrator)) {
+    std::string known;
+    for (const auto& i : integratorRegistry()) known += (known.empty() ? "" : ", ") + i.name;
+    throw InputError("--integrator " + opt.integrator + ": unknown integrator (known: " + known +
+                     ")");
   }
-  const IntegratorInfo* info = findIntegrator(e.name);
-  if (!info) return e;  // createIntegrator warns and falls back
+  const std::string asked = opt.integrator.empty() ? e.name : opt.integrator;
+  const IntegratorInfo* info = findIntegrator(asked);
+  if (!info) {
+    // Only the scene file can name an integrator pathlab does not have: render with the path
+    // tracer and say so; the entity then names what actually runs.
+    warning(e.loc, "integrator \"" + asked + "\" is not supported yet; using \"path\" instead");
+    info = findIntegrator("path");
+  }
+  if (info->name != fromFile.name) {
+    // Switching integrators keeps the light transport: every parameter of the scene's Integrator
+    // that the one running also declares (maxdepth first of all) is kept, the rest is dropped
+    // with one note naming them.
+    ParamSet kept;
+    std::string dropped;
+    for (const Param& p : e.params.params()) {
+      bool declared = false;
+      for (const auto& spec : info->params) declared |= spec.name == p.name;
+      if (declared) kept.add(p);
+      else dropped += (dropped.empty() ? "\"" : ", \"") + p.name + "\"";
+    }
+    if (!dropped.empty())
+      note("integrator \"" + info->name + "\" does not take the parameters " + dropped +
+           " of the scene's Integrator \"" + fromFile.name + "\" (" + e.loc.str() +
+           "); they are dropped");
+    e.params = kept;
+  }
+  e.name = info->name;
   if (opt.maxDepth >= 0) {
     bool declared = false;
     for (const auto& p : info->params) declared |= p.name == "maxdepth";

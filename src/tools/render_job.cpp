@@ -1,6 +1,7 @@
 #include "tools/render_job.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -82,6 +83,29 @@ void writeImageOrRescue(const Image& image, const std::string& file) {
   throw InputError(error + "; no rescue copy could be written either");
 }
 
+std::string jsonQuoted(const std::string& v) {
+  std::string q = "\"";
+  for (char c : v) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
+// {"name": value, ...}: one value as a scalar, several as an array.
+std::string paramsJson(const ParamSet& params) {
+  std::string j = "{";
+  for (const Param& p : params.params()) {
+    std::vector<std::string> values;
+    for (double n : p.numbers) values.push_back(fmt::format("{:.9g}", n));
+    for (bool b : p.bools) values.push_back(b ? "true" : "false");
+    for (const std::string& str : p.strings) values.push_back(jsonQuoted(str));
+    std::string v = values.size() == 1 ? values[0] : "[" + fmt::format("{}", fmt::join(values, ", ")) + "]";
+    j += fmt::format("{}{}: {}", j.size() > 1 ? ", " : "", jsonQuoted(p.name), v);
+  }
+  return j + "}";
+}
+
 }  // namespace
 
 RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& options,
@@ -100,6 +124,7 @@ RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& 
   result.loadSeconds = seconds();
   result.loadPeakMemoryMiB = peakMemoryMiB();
   result.integrator = integratorEntity.name;
+  result.integratorParams = paramsJson(integratorEntity.params);
   result.sampler = scene->sampler->name();
   result.outputFile = scene->outputFile;
   // Check the output format before spending time on the render.
@@ -174,14 +199,7 @@ std::string renderStatsJson(const RenderJobResult& r) {
   auto field = [&j](const char* name, const std::string& value) {
     j += fmt::format("  \"{}\": {},\n", name, value);
   };
-  auto quoted = [](const std::string& v) {
-    std::string q = "\"";
-    for (char c : v) {
-      if (c == '"' || c == '\\') q += '\\';
-      q += c;
-    }
-    return q + "\"";
-  };
+  auto quoted = jsonQuoted;
   field("spp", std::to_string(s.sppDone));
   field("spp_requested", std::to_string(s.sppRequested));
   field("wall_s", fmt::format("{:.6f}", r.wallSeconds));
@@ -205,6 +223,7 @@ std::string renderStatsJson(const RenderJobResult& r) {
   field("width", std::to_string(r.width));
   field("height", std::to_string(r.height));
   field("integrator", quoted(r.integrator));
+  field("integrator_params", r.integratorParams.empty() ? "{}" : r.integratorParams);
   field("sampler", quoted(r.sampler));
   field("interrupted", flag(s.interrupted));
   field("time_limited", flag(s.timeLimited));

@@ -24,7 +24,8 @@ struct RenderJobResult {
   std::string replay;             // --pixel/--sample-index: the printed path
   std::string outputFile;
   int width = 0, height = 0;
-  std::string integrator, sampler;
+  std::string integrator, sampler;  // what actually ran
+  std::string integratorParams;     // its effective parameters, as a JSON object
 };
 
 // Throws InputError for bad input. `control.stop` may be set asynchronously (SIGINT): the render
