@@ -4,6 +4,7 @@
 //   pathlab convert IN OUT [--exposure E]    convert between EXR, PFM, PNG
 //   pathlab sampler --name NAME [options]    print, measure, plot or sweep a point set
 //   pathlab converge SCENE --ref REF [opts]  error vs spp per sampler: CSV + log-log SVG
+//   pathlab compare SCENE --integrators a,b  integrators side by side: DIR/index.html
 #include <CLI/CLI.hpp>
 
 #include <csignal>
@@ -16,6 +17,7 @@
 #include "film/image.h"
 #include "film/image_metrics.h"
 #include "sampling/point_sets.h"
+#include "tools/compare_command.h"
 #include "tools/comparison_filter.h"
 #include "tools/converge_command.h"
 #include "tools/render_job.h"
@@ -164,6 +166,28 @@ int main(int argc, char** argv) {
   converge->add_flag("--quiet", convergeOpt.quiet, "no progress lines or warnings");
   converge->add_flag("--save-images", convergeOpt.saveImages, "also write DIR/SAMPLER-Nspp.exr");
 
+  CompareOptions compareOpt;
+  std::string compareIntegrators, compareResolution;
+  std::vector<std::string> compareCrops;
+  int64_t compareSeed = -1;
+  auto* compare = app.add_subcommand(
+      "compare", "render several integrators for the same time or spp; HTML report in DIR");
+  compare->add_option("scene", compareOpt.scenePath, "scene file (.pbrt)")->required();
+  compare->add_option("--integrators", compareIntegrators, "comma-separated integrator names")
+      ->required();
+  compare->add_option("--time", compareOpt.timeBudget, "render SECONDS per integrator")
+      ->check(CLI::PositiveNumber);
+  compare->add_option("--spp", compareOpt.spp, "samples per pixel per integrator")
+      ->check(CLI::PositiveNumber);
+  compare->add_option("--ref", compareOpt.refPath, "reference image (errors, maps, convergence)");
+  compare->add_option("--resolution", compareResolution, "film resolution WxH (same camera)");
+  compare->add_option("--crop", compareCrops, "x0,y0,x1,y1: region to enlarge (repeatable)");
+  compare->add_option("--seed", compareSeed, "random seed")->check(CLI::NonNegativeNumber);
+  compare->add_option("--threads,--nthreads", compareOpt.threads, "worker threads")
+      ->check(CLI::NonNegativeNumber);
+  compare->add_option("-o,--outdir", compareOpt.outDir, "output directory")->required();
+  compare->add_flag("--quiet", compareOpt.quiet, "no progress lines or warnings");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -237,6 +261,16 @@ int main(int argc, char** argv) {
       ConvergeResult r = runConverge(convergeOpt, std::cout);
       if (!convergeOpt.quiet)
         std::cout << "wrote " << r.csvPath << ", " << r.svgPath << ", " << r.relMseSvgPath << "\n";
+      return 0;
+    }
+    if (*compare) {
+      compareOpt.integrators = splitCommaList(compareIntegrators);
+      if (!compareResolution.empty()) compareOpt.resolution = parseResolution(compareResolution);
+      for (const std::string& c : compareCrops) compareOpt.crops.push_back(parseCrop(c));
+      if (compareSeed >= 0) compareOpt.seed = uint64_t(compareSeed);
+      setWarningsQuiet(compareOpt.quiet);
+      CompareResult r = runCompare(compareOpt, std::cout);
+      if (!compareOpt.quiet) std::cout << "wrote " << r.htmlPath << "\n";
       return 0;
     }
     if (*convert) {

@@ -238,6 +238,7 @@ int main(int argc, char** argv) {
       SceneCase c{"demo", (src / "scenes/demo/scene.pbrt").string(), {}};
       c.options.resolution = {256, 256};
       c.options.spp = 16;
+      c.options.integrator = "path";  // the raw-Embree comparison records path-tracer rays
       cases.push_back(c);
     }
     for (SceneCase& c : cases) c.options.quiet = true;

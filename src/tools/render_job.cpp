@@ -109,7 +109,7 @@ std::string paramsJson(const ParamSet& params) {
 }  // namespace
 
 RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& options,
-                             RenderControl& control) {
+                             RenderControl& control, const PassObserver& onPass) {
   auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -161,6 +161,12 @@ RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& 
         warning(std::string(e.what()) + " (checkpoint; the render continues)");
       }
       lastCheckpoint = now;
+    };
+
+  if (onPass)  // after the checkpoint writer, which it wraps
+    control.passCompleted = [&, checkpoint = control.passCompleted](const RenderStats& stats) {
+      if (checkpoint) checkpoint(stats);
+      onPass(stats, *scene->film);
     };
 
   integrator->render(*scene, control, result.stats);

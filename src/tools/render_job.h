@@ -1,8 +1,10 @@
 // One `pathlab render` run: parse, build, render, write the image (atomically) and the figures.
 #pragma once
 
+#include <functional>
 #include <string>
 
+#include "film/film.h"
 #include "render/render_control.h"
 #include "render/render_options.h"
 #include "render/scene.h"
@@ -28,10 +30,16 @@ struct RenderJobResult {
   std::string integratorParams;     // its effective parameters, as a JSON object
 };
 
+// Sees the film between passes (control.passCompleted's moment: no sample in flight), e.g. to
+// snapshot the image at every doubling of spp for a convergence plot (`pathlab compare`). The
+// film belongs to the job, so a caller cannot reach it otherwise. Not called after the last pass:
+// the written image is that one.
+using PassObserver = std::function<void(const RenderStats& stats, const Film& film)>;
+
 // Throws InputError for bad input. `control.stop` may be set asynchronously (SIGINT): the render
 // stops after the tiles in flight and what was rendered is written.
 RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& options,
-                             RenderControl& control);
+                             RenderControl& control, const PassObserver& onPass = {});
 
 // The --stats JSON document.
 std::string renderStatsJson(const RenderJobResult& r);

@@ -131,6 +131,15 @@ TEST_F(CliTest, DemoSceneRendersCleanly) {
   pathlab::Image img = pathlab::readImage(out);
   EXPECT_GT(img.mean().r, 0.01f);
   EXPECT_TRUE(img.mean().isFinite());
+  // The frame stays inside the room: no black strip where the camera would see past the floor
+  // (the bottom row is lit floor) or the walls' front edges (the side columns are walls).
+  const float mean = img.mean().luminance();
+  for (int x = 0; x < img.width(); ++x)
+    EXPECT_GT(img(x, img.height() - 1).luminance(), 0.05f * mean) << "bottom row, x = " << x;
+  for (int y = 0; y < img.height(); ++y) {
+    EXPECT_GT(img(0, y).luminance(), 0.05f * mean) << "left column, y = " << y;
+    EXPECT_GT(img(img.width() - 1, y).luminance(), 0.05f * mean) << "right column, y = " << y;
+  }
 }
 
 TEST_F(CliTest, DiffPrintsMetrics) {
