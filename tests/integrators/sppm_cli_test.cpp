@@ -12,6 +12,7 @@
 #include <string>
 
 #include "film/image.h"
+#include "support/box_scene.h"
 #include "support/cli_fixture.h"
 
 namespace fs = std::filesystem;
@@ -22,26 +23,16 @@ namespace {
 using test::CliRun;
 
 // A small box, open towards the camera, with an area light facing down from just under the
-// ceiling, a diffuse and a glass sphere (caustics: the paths SPPM is for). The independent sampler's values do not depend on the sample count, so a render of N
+// ceiling (support/box_scene.h), a diffuse and a glass sphere (caustics: the paths SPPM is for).
+// The independent sampler's values do not depend on the sample count, so a render of N
 // iterations is the first N iterations of a longer one.
 const char* kIntegrator = R"(Integrator "sppm" "integer maxdepth" [ 5 ] "integer photonsperiteration" [ 10000 ]
   "float radius" [ 0.05 ]
 )";
-const char* kScene = R"(LookAt 0 0 -3.2  0 0 0  0 1 0
-Camera "perspective" "float fov" [ 45 ]
-Film "rgb" "integer xresolution" [ 40 ] "integer yresolution" [ 32 ]
+const std::string kScene = test::closedBoxScene(R"(Film "rgb" "integer xresolution" [ 40 ] "integer yresolution" [ 32 ]
 Sampler "independent" "integer pixelsamples" [ 24 ]
-PixelFilter "gaussian"
-WorldBegin
-AttributeBegin
-  AreaLightSource "diffuse" "rgb L" [ 6 6 6 ]
-  Shape "trianglemesh" "point3 P" [ -0.4 0.99 -0.4  0.4 0.99 -0.4  0.4 0.99 0.4  -0.4 0.99 0.4 ]
-    "integer indices" [ 0 1 2  0 2 3 ]
-AttributeEnd
-Material "diffuse" "rgb reflectance" [ 0.7 0.6 0.5 ]
-Shape "trianglemesh" "point3 P" [ -1 -1 -1  1 -1 -1  1 -1 1  -1 -1 1  -1 1 -1  1 1 -1  1 1 1  -1 1 1 ]
-  "integer indices" [ 0 1 2  0 2 3  4 6 5  4 7 6  3 2 6  3 6 7  0 3 7  0 7 4  1 5 6  1 6 2 ]
-AttributeBegin
+PixelFilter "gaussian")",
+                                                 R"(AttributeBegin
   Translate -0.4 -0.6 0.2
   Shape "sphere" "float radius" [ 0.35 ]
 AttributeEnd
@@ -50,7 +41,8 @@ AttributeBegin
   Material "dielectric" "float eta" [ 1.5 ]
   Shape "sphere" "float radius" [ 0.4 ]
 AttributeEnd
-)";
+)",
+                                                 true);
 
 class SppmCli : public test::CliFixture {
  protected:

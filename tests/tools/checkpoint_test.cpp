@@ -15,6 +15,7 @@
 #include <regex>
 #include <string>
 
+#include "support/box_scene.h"
 #include "support/cli_fixture.h"
 #include "film/image.h"
 
@@ -27,23 +28,12 @@ namespace {
 
 // A closed box lit by an area light, with a glass sphere: light paths that splat through
 // specular chains, so every kind of contribution is exercised.
-const char* kBox = R"(LookAt 0 0 -3.2  0 0 0  0 1 0
-Camera "perspective" "float fov" [ 45 ]
-Film "rgb" "integer xresolution" [ 40 ] "integer yresolution" [ 32 ]
+const std::string kBox = pathlab::test::closedBoxScene(R"(Film "rgb" "integer xresolution" [ 40 ] "integer yresolution" [ 32 ]
 Sampler "independent" "integer pixelsamples" [ 48 ]
-PixelFilter "gaussian"
-WorldBegin
-AttributeBegin
-  AreaLightSource "diffuse" "rgb L" [ 6 6 6 ]
-  Shape "trianglemesh" "point3 P" [ -0.4 0.99 -0.4  0.4 0.99 -0.4  0.4 0.99 0.4  -0.4 0.99 0.4 ]
-    "integer indices" [ 0 2 1  0 3 2 ]
-AttributeEnd
-Material "diffuse" "rgb reflectance" [ 0.7 0.6 0.5 ]
-Shape "trianglemesh" "point3 P" [ -1 -1 -1  1 -1 -1  1 -1 1  -1 -1 1  -1 1 -1  1 1 -1  1 1 1  -1 1 1 ]
-  "integer indices" [ 0 1 2  0 2 3  4 6 5  4 7 6  3 2 6  3 6 7  0 3 7  0 7 4  1 5 6  1 6 2 ]
-Material "dielectric" "float eta" [ 1.5 ]
+PixelFilter "gaussian")",
+                                                       R"(Material "dielectric" "float eta" [ 1.5 ]
 Shape "sphere" "float radius" [ 0.4 ]
-)";
+)");
 
 class CheckpointCli : public pathlab::test::CliFixture {
  protected:

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "film/image.h"
+#include "support/box_scene.h"
 #include "support/cli_fixture.h"
 #include "tools/compare_command.h"
 #include "tools/compare_figures.h"
@@ -23,22 +24,10 @@ namespace {
 
 // A closed diffuse box lit by an area light (as in checkpoint_test.cpp, without the glass sphere:
 // lower variance, so few samples give a meaningful error).
-const char* kBox = R"(LookAt 0 0 -3.2  0 0 0  0 1 0
-Camera "perspective" "float fov" [ 45 ]
-Film "rgb" "integer xresolution" [ 40 ] "integer yresolution" [ 32 ]
+const std::string kBox = test::closedBoxScene(R"(Film "rgb" "integer xresolution" [ 40 ] "integer yresolution" [ 32 ]
 Sampler "independent" "integer pixelsamples" [ 16 ]
 PixelFilter "gaussian"
-Integrator "path" "integer maxdepth" [ 4 ]
-WorldBegin
-AttributeBegin
-  AreaLightSource "diffuse" "rgb L" [ 6 6 6 ]
-  Shape "trianglemesh" "point3 P" [ -0.4 0.99 -0.4  0.4 0.99 -0.4  0.4 0.99 0.4  -0.4 0.99 0.4 ]
-    "integer indices" [ 0 2 1  0 3 2 ]
-AttributeEnd
-Material "diffuse" "rgb reflectance" [ 0.7 0.6 0.5 ]
-Shape "trianglemesh" "point3 P" [ -1 -1 -1  1 -1 -1  1 -1 1  -1 -1 1  -1 1 -1  1 1 -1  1 1 1  -1 1 1 ]
-  "integer indices" [ 0 1 2  0 2 3  4 6 5  4 7 6  3 2 6  3 6 7  0 3 7  0 7 4  1 5 6  1 6 2 ]
-)";
+Integrator "path" "integer maxdepth" [ 4 ])");
 
 class CompareCli : public test::CliFixture {
  protected:

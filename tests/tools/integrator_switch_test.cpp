@@ -9,26 +9,17 @@
 #include <string>
 
 #include "integrators/integrator.h"
+#include "support/box_scene.h"
 #include "support/cli_fixture.h"
 
 namespace {
 
 using pathlab::test::CliRun;
 
-const char* kScene = R"(LookAt 0 0 -3  0 0 0  0 1 0
-Camera "perspective" "float fov" [ 45 ]
-Film "rgb" "integer xresolution" [ 16 ] "integer yresolution" [ 16 ]
-Sampler "independent" "integer pixelsamples" [ 1 ]
-WorldBegin
-AttributeBegin
-  AreaLightSource "diffuse" "rgb L" [ 4 4 4 ]
-  Shape "trianglemesh" "point3 P" [ -0.4 0.99 -0.4  0.4 0.99 -0.4  0.4 0.99 0.4  -0.4 0.99 0.4 ]
-    "integer indices" [ 0 1 2  0 2 3 ]
-AttributeEnd
-Material "diffuse" "rgb reflectance" [ 0.7 0.6 0.5 ]
-Shape "trianglemesh" "point3 P" [ -1 -1 -1  1 -1 -1  1 -1 1  -1 -1 1  -1 1 -1  1 1 -1  1 1 1  -1 1 1 ]
-  "integer indices" [ 0 1 2  0 2 3  4 6 5  4 7 6  3 2 6  3 6 7  0 3 7  0 7 4  1 5 6  1 6 2 ]
-)";
+const std::string kScene = pathlab::test::closedBoxScene(
+    R"(Film "rgb" "integer xresolution" [ 16 ] "integer yresolution" [ 16 ]
+Sampler "independent" "integer pixelsamples" [ 1 ])",
+    "", true);
 
 class IntegratorSwitch : public pathlab::test::CliFixture {
  protected:
