@@ -130,36 +130,12 @@ TEST_F(SppmCli, KilledAtRandomTimesAndResumedGivesTheSameImageBitForBit) {
   ASSERT_EQ(ref.status, 0) << ref.err;
   const double renderSeconds = std::stod(jsonField(slurp(path("ref.json")), "render_s"));
 
-  // As checkpoint_test.cpp: SIGINT at pseudo-random moments (fixed seed), a checkpoint after
-  // every iteration and at every interrupt, resumed each time; if an attempt finishes before
-  // two interrupts landed (the machine is fast or idle), it starts over with earlier ones.
-  std::mt19937 rng(4321);
-  std::uniform_real_distribution<double> fraction(0.1, 0.45);
+  // As checkpoint_test.cpp: SIGINT at pseudo-random moments (fixed seed), resumed each time.
   const std::string ck = path("render.ck");
-  int interrupted = 0;
-  bool finished = false;
-  for (int attempt = 0; attempt < 4 && !(finished && interrupted >= 2); ++attempt) {
-    fs::remove(ck);
-    fs::remove(path("resumed.exr"));
-    interrupted = 0;
-    finished = false;
-    const double scale = renderSeconds / double(1 << attempt);
-    for (int runs = 0; !finished && runs < 40; ++runs) {
-      const bool resume = fs::exists(ck);
-      const double after = runs < 6 ? 0.05 + fraction(rng) * scale : 0;
-      const std::string args = common + " -o " + path("resumed.exr") + " --checkpoint " + ck +
-                               " --checkpoint-every 0 --stats " + path("resumed.json") +
-                               (resume ? " --resume " + ck : "");
-      CliRun r = after > 0 ? runInterrupted(args, after) : run(args);
-      if (r.status == 0) {
-        finished = true;
-      } else {
-        // 130: interrupted and saved; -1: the signal came before the handler was installed.
-        ASSERT_TRUE(r.status == 130 || r.status == -1) << r.status << r.err;
-        if (r.status == 130) ++interrupted;
-      }
-    }
-  }
+  InterruptedRender ir = renderWithInterrupts(common + " --stats " + path("resumed.json"),
+                                              path("resumed.exr"), ck, renderSeconds, 4321);
+  const bool finished = ir.finished;
+  const int interrupted = ir.interrupted;
   ASSERT_TRUE(finished);
   EXPECT_GE(interrupted, 2) << "the schedule should interrupt the render at least twice";
   expectBitIdentical(path("ref.exr"), path("resumed.exr"));

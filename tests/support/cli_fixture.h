@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 
 namespace pathlab::test {
@@ -52,6 +53,48 @@ class CliFixture : public ::testing::Test {
   CliRun runInterrupted(const std::string& args, double seconds) const {
     return runShell("bash -c '" + binaryWith(args) + " & pid=$!; sleep " +
                     std::to_string(seconds) + "; kill -INT $pid 2>/dev/null; wait $pid; exit $?'");
+  }
+
+  // A render killed by SIGINT at pseudo-random moments and resumed from its checkpoint until it
+  // finishes: `args` render to `output` (without --checkpoint/--resume); the first six runs are
+  // interrupted after 0.05 s + a fraction in [0.1, 0.45) of `renderSeconds` (a fixed schedule
+  // from `seed`), each checkpointing after every pass (--checkpoint-every 0) and at the
+  // interrupt, then the render is let finish. If an attempt finishes before two interrupts
+  // landed (the machine is fast or idle), it starts over with earlier interrupts. Fails the test
+  // on any exit status other than 0, 130 (interrupted and saved) or -1 (the signal came before
+  // the handler was installed).
+  struct InterruptedRender {
+    bool finished = false;
+    int interrupted = 0;
+  };
+  InterruptedRender renderWithInterrupts(const std::string& args, const std::string& output,
+                                         const std::string& checkpoint, double renderSeconds,
+                                         unsigned seed) const {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> fraction(0.1, 0.45);
+    InterruptedRender result;
+    for (int attempt = 0; attempt < 4 && !(result.finished && result.interrupted >= 2);
+         ++attempt) {
+      std::filesystem::remove(checkpoint);
+      std::filesystem::remove(output);
+      result = InterruptedRender();
+      const double scale = renderSeconds / double(1 << attempt);
+      for (int runs = 0; !result.finished && runs < 40; ++runs) {
+        const bool resume = std::filesystem::exists(checkpoint);
+        const double after = runs < 6 ? 0.05 + fraction(rng) * scale : 0;
+        const std::string a = args + " -o " + output + " --checkpoint " + checkpoint +
+                              " --checkpoint-every 0" + (resume ? " --resume " + checkpoint : "");
+        CliRun r = after > 0 ? runInterrupted(a, after) : run(a);
+        if (r.status == 0) {
+          result.finished = true;
+        } else {
+          EXPECT_TRUE(r.status == 130 || r.status == -1) << r.status << r.err;
+          if (r.status != 130 && r.status != -1) return result;
+          if (r.status == 130) ++result.interrupted;
+        }
+      }
+    }
+    return result;
   }
 
   std::filesystem::path dir_;

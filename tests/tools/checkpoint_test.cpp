@@ -82,37 +82,11 @@ TEST_P(InterruptResume, KilledAtRandomTimesAndResumedGivesTheSameImageBitForBit)
   ASSERT_TRUE(std::regex_search(refJson, m, std::regex("\"render_s\": ([0-9.]+)")));
   const double renderSeconds = std::stod(m[1]);
 
-  // Interrupt at pseudo-random moments spread over the render (fixed seed: the same schedule
-  // every run); checkpoints after every pass (--checkpoint-every 0) and at every interrupt.
-  // The render's speed varies with the machine's load; if a whole attempt finishes before two
-  // interrupts landed, it starts over from scratch with earlier interrupts.
-  std::mt19937 rng(1234);
-  std::uniform_real_distribution<double> fraction(0.1, 0.45);
+  // Interrupted at pseudo-random moments spread over the render (the same schedule every run).
   const std::string ck = path("render.ck");
-  int interrupted = 0;
-  bool finished = false;
-  for (int attempt = 0; attempt < 4 && !(finished && interrupted >= 2); ++attempt) {
-    fs::remove(ck);
-    fs::remove(path("resumed.exr"));
-    interrupted = 0;
-    finished = false;
-    const double scale = renderSeconds / double(1 << attempt);
-    for (int runs = 0; !finished && runs < 40; ++runs) {
-      bool resume = fs::exists(ck);
-      double after = runs < 6 ? 0.05 + fraction(rng) * scale : 0;  // then let it finish
-      CliRun r = run(common + " -o " + path("resumed.exr") + " --checkpoint " + ck +
-                            " --checkpoint-every 0" + (resume ? " --resume " + ck : ""),
-                        after);
-      if (r.status == 0) {
-        finished = true;
-      } else {
-        // 130: interrupted and saved; -1: the signal came before the handler was installed
-        // (the previous checkpoint, if any, is intact).
-        ASSERT_TRUE(r.status == 130 || r.status == -1) << r.status << r.err;
-        if (r.status == 130) ++interrupted;
-      }
-    }
-  }
+  InterruptedRender r = renderWithInterrupts(common, path("resumed.exr"), ck, renderSeconds, 1234);
+  const bool finished = r.finished;
+  const int interrupted = r.interrupted;
   ASSERT_TRUE(finished);
   EXPECT_GE(interrupted, 2) << "the schedule should interrupt the render at least twice";
   expectBitIdentical(path("ref.exr"), path("resumed.exr"));
