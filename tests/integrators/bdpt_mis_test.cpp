@@ -261,7 +261,9 @@ void checkVcmScene(const MisScene& ms, const MisSettings& mis, double eta, bool 
       bool anyTechnique = false;
       for (double p : pdfs) anyTechnique |= p > 0;
       for (double p : mergePdfs) anyTechnique |= p > 0;
-      if (anyTechnique) EXPECT_NEAR(sum, 1.0, tol) << ms.name << " s=" << st.s << " t=" << st.t;
+      if (anyTechnique) {
+        EXPECT_NEAR(sum, 1.0, tol) << ms.name << " s=" << st.s << " t=" << st.t;
+      }
     });
   }
 }
@@ -276,7 +278,9 @@ TEST(VcmMis, FastWeightsWithMergingMatchBruteForceAndSumToOne) {
       MisSettings mis = MisSettings::vcm(h, radius, lightPaths, connections, true);
       VcmCheckCounts counts;
       for (const MisScene& ms : misScenes()) checkVcmScene(ms, mis, eta, connections, &counts);
-      if (connections) EXPECT_GT(counts.connections, 5000);
+      if (connections) {
+        EXPECT_GT(counts.connections, 5000);
+      }
       EXPECT_GT(counts.merges, 5000);
       EXPECT_GT(counts.realWalkMerges, 5000);
     }

@@ -117,7 +117,9 @@ TEST(VcmDensityEstimation, PointLightOverPlaneConvergesToTheDiskAverage) {
       EXPECT_LT(expected / exact, 0.87);
       EXPECT_GT(std::abs(mean - exact), 10 * se);
     }
-    if (r == 0.1) EXPECT_NEAR(mean, exact, 4 * se + 0.01 * exact) << "bias vanishes as r -> 0";
+    if (r == 0.1) {
+      EXPECT_NEAR(mean, exact, 4 * se + 0.01 * exact) << "bias vanishes as r -> 0";
+    }
   }
 }
 
