@@ -169,10 +169,25 @@ void VcmIntegrator::beginIteration(const Scene& scene, int iteration, RenderCont
                                           grid_.memoryBytes());
 }
 
+template <class OnCrossing>
+int VcmIntegrator::traceLightPath(const Scene& scene, long path, int iteration, Sampler& sampler,
+                                  PathVertex* vertices, ScratchBuffer& scratch,
+                                  PathCounters& counters, const CameraEndpoint* lens,
+                                  OnCrossing&& onCrossing) const {
+  const BidirSampleLayout layout{camera_->thinLens()};
+  const Point2i pixel = lightPathPixel(path);
+  const int index = lightPathIndex(path, iteration);
+  sampler.startPixelSample(pixel, index, 4);  // after the camera's dimensions 0-3
+  LightStartNumbers start = drawLightStart(sampler, layout);
+  RandomWalk walk(vertices, {settings_.maxDepth + 1, settings_.rrStartDepth, mis_});
+  traceLightSubpath(scene, sampler, {true, pixel, index}, layout, settings_.maxDepth, start, walk,
+                    scratch, counters, lens, onCrossing);
+  return walk.size();
+}
+
 void VcmIntegrator::traceLightPaths(const Scene& scene, int iteration, RenderStats& stats) {
   const int maxDepth = settings_.maxDepth, maxLight = maxDepth + 1;
   const bool connect = settings_.connections(), store = settings_.merges();
-  const BidirSampleLayout layout{camera_->thinLens()};
   const CameraEndpoint* lens = connect && camera_->thinLens() ? camera_.get() : nullptr;
   const ConnectionContext ctx{scene, *camera_, mis_};
   Film& film = *scene.film;
@@ -199,18 +214,11 @@ void VcmIntegrator::traceLightPaths(const Scene& scene, int iteration, RenderSta
     for (long b = range.begin(); b != range.end(); ++b) {
       const long end = std::min(lightPaths_, (b + 1) * LightPathBlock);
       for (long l = b * LightPathBlock; l < end; ++l) {
-        const Point2i pixel = lightPathPixel(l);
-        const int index = lightPathIndex(l, iteration);
-        Sampler& sampler = *ts.sampler;
-        sampler.startPixelSample(pixel, index, 4);  // after the camera's dimensions 0-3
-        LightStartNumbers start = drawLightStart(sampler, layout);
         PathVertex* v = ts.vertices.data();
-        RandomWalk walk(v, {maxLight, settings_.rrStartDepth, mis_});
-        traceLightSubpath(scene, sampler, {true, pixel, index}, layout, maxDepth, start, walk,
-                          ts.scratch, counters, lens, [&](const LensCrossing& crossing) {
-                            splat(crossing.s, 0, lensCrossingContribution(ctx, crossing));
-                          });
-        const int n = walk.size();
+        const int n = traceLightPath(scene, l, iteration, *ts.sampler, v, ts.scratch, counters,
+                                     lens, [&](const LensCrossing& crossing) {
+                                       splat(crossing.s, 0, lensCrossingContribution(ctx, crossing));
+                                     });
         if (connect)
           for (int s = 1; s <= n && s - 1 <= maxDepth; ++s)
             splat(s, 1, connectCamera(ctx, v, s, counters));
@@ -279,19 +287,12 @@ RGB VcmIntegrator::trace(const Scene& scene, const Ray& ray, Sampler& sampler,
     // The light subpath this camera path connects to, traced again from its random numbers.
     PathVertex* light = static_cast<PathVertex*>(
         scratch.alloc(sizeof(PathVertex) * maxLight, alignof(PathVertex)));
-    RandomWalk lightWalk(light, {maxLight, settings_.rrStartDepth, mis_});
     int nLight = 0;
     if (sample) {
       long own = long(sample->pixel.y - pixelBounds_.pMin.y) * pixelBounds_.width() +
                  (sample->pixel.x - pixelBounds_.pMin.x);
-      long path = own % lightPaths_;
-      const Point2i pixel = lightPathPixel(path);
-      const int index = lightPathIndex(path, sample->index);
-      sampler.startPixelSample(pixel, index, 4);
-      LightStartNumbers start = drawLightStart(sampler, layout);
-      traceLightSubpath(scene, sampler, {true, pixel, index}, layout, maxDepth, start, lightWalk,
-                        scratch, counters, nullptr, [](const LensCrossing&) {});
-      nLight = lightWalk.size();
+      nLight = traceLightPath(scene, own % lightPaths_, sample->index, sampler, light, scratch,
+                              counters, nullptr, [](const LensCrossing&) {});
       if (counters.log) logSubpath(*counters.log, "light", light, nLight);
     }
     connectSubpaths(ctx, light, nLight, camera, nCamera, maxDepth, 2, counters, add);

@@ -87,6 +87,13 @@ class VcmIntegrator final : public CameraPathIntegrator {
   // paths / pixels)), so with one light path per pixel it is exactly BDPT's light subpath.
   Point2i lightPathPixel(long path) const;
   int lightPathIndex(long path, int iteration) const;
+  // Traces light path `path` of `iteration` into `vertices` (maxdepth + 1 of them), reporting
+  // lens crossings when `lens` is given; the same vertices whichever pass calls it. Returns the
+  // number of vertices.
+  template <class OnCrossing>
+  int traceLightPath(const Scene& scene, long path, int iteration, Sampler& sampler,
+                     PathVertex* vertices, ScratchBuffer& scratch, PathCounters& counters,
+                     const CameraEndpoint* lens, OnCrossing&& onCrossing) const;
   void traceLightPaths(const Scene& scene, int iteration, RenderStats& stats);
   RGB trace(const Scene& scene, const Ray& ray, Sampler& sampler, ScratchBuffer& scratch,
             PathCounters& counters, const PixelSample* sample) const;
