@@ -7,6 +7,8 @@
 //   pathlab compare SCENE --integrators a,b  integrators side by side: DIR/index.html
 #include <CLI/CLI.hpp>
 
+#include <fmt/format.h>
+
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -187,6 +189,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   compare->add_option("-o,--outdir", compareOpt.outDir, "output directory")->required();
   compare->add_flag("--quiet", compareOpt.quiet, "no progress lines or warnings");
+  bool noTechniques = false;
+  compare->add_flag("--no-techniques", noTechniques,
+                    "skip the technique grids (a second render of bdpt and vcm)");
 
   try {
     app.parse(argc, argv);
@@ -265,12 +270,24 @@ int main(int argc, char** argv) {
     }
     if (*compare) {
       compareOpt.integrators = splitCommaList(compareIntegrators);
+      compareOpt.techniques = !noTechniques;
       if (!compareResolution.empty()) compareOpt.resolution = parseResolution(compareResolution);
       for (const std::string& c : compareCrops) compareOpt.crops.push_back(parseCrop(c));
       if (compareSeed >= 0) compareOpt.seed = uint64_t(compareSeed);
       setWarningsQuiet(compareOpt.quiet);
-      CompareResult r = runCompare(compareOpt, std::cout);
+      RenderControl control;
+      gControl = &control;
+      std::signal(SIGINT, onInterrupt);
+      std::signal(SIGTERM, onInterrupt);
+      CompareResult r = runCompare(compareOpt, std::cout, &control);
+      gControl = nullptr;
       if (!compareOpt.quiet) std::cout << "wrote " << r.htmlPath << "\n";
+      if (r.interrupted()) {
+        std::cerr << "compare: interrupted; the page shows what was rendered"
+                  << (r.skipped.empty() ? "" : " (not rendered: " + fmt::format("{}", fmt::join(r.skipped, ", ")) + ")")
+                  << "\n";
+        return 128 + (gSignal ? int(gSignal) : SIGINT);
+      }
       return 0;
     }
     if (*convert) {

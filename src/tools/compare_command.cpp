@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <ostream>
 
@@ -29,17 +31,48 @@ PixelRect parseCrop(const std::string& text) {
   return r;
 }
 
+static bool declaresParam(const IntegratorInfo& info, const std::string& param) {
+  return std::any_of(info.params.begin(), info.params.end(),
+                     [&](const IntegratorParamSpec& p) { return p.name == param; });
+}
+
+CompareVariant parseCompareVariant(const std::string& spec) {
+  CompareVariant v;
+  v.label = spec;
+  size_t colon = spec.find(':');
+  v.integrator = spec.substr(0, colon);
+  const IntegratorInfo* info = findIntegrator(v.integrator);
+  if (!info) {
+    std::string known;
+    for (const IntegratorInfo& i : integratorRegistry()) known += (known.empty() ? "" : ", ") + i.name;
+    throw InputError("--integrators: unknown integrator \"" + v.integrator + "\"" +
+                     (spec != v.integrator ? " in \"" + spec + "\"" : "") + " (known: " + known + ")");
+  }
+  while (colon != std::string::npos) {
+    size_t next = spec.find(':', colon + 1);
+    std::string kv = spec.substr(colon + 1, next == std::string::npos ? next : next - colon - 1);
+    size_t eq = kv.find('=');
+    if (eq == 0 || eq == std::string::npos || eq + 1 == kv.size())
+      throw InputError("--integrators: \"" + spec + "\": expected NAME:KEY=VALUE[:KEY=VALUE...]");
+    std::string key = kv.substr(0, eq);
+    if (!declaresParam(*info, key)) {
+      std::string known;
+      for (const IntegratorParamSpec& p : info->params) known += (known.empty() ? "" : ", ") + p.name;
+      throw InputError("--integrators: \"" + spec + "\": " + v.integrator +
+                       " has no parameter \"" + key + "\" (it has: " + known + ")");
+    }
+    v.set.emplace_back(key, kv.substr(eq + 1));
+    colon = next;
+  }
+  // A file name that is also a relative URL: ':' would read as a URL scheme on the page.
+  for (char c : spec) v.fileStem += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ? c : '-';
+  return v;
+}
+
 namespace {
 
 void checkOptions(const CompareOptions& o) {
   if (o.integrators.empty()) throw InputError("compare: --integrators needs at least one name");
-  for (const std::string& name : o.integrators)
-    if (!findIntegrator(name)) {
-      std::string known;
-      for (const IntegratorInfo& info : integratorRegistry())
-        known += (known.empty() ? "" : ", ") + info.name;
-      throw InputError("--integrators: unknown integrator \"" + name + "\" (known: " + known + ")");
-    }
   for (size_t i = 0; i < o.integrators.size(); ++i)
     if (std::count(o.integrators.begin(), o.integrators.end(), o.integrators[i]) > 1)
       throw InputError("--integrators: \"" + o.integrators[i] + "\" is named twice");
@@ -55,18 +88,24 @@ struct RenderedImage {
   std::vector<std::pair<RenderStats, Image>> snapshots;
 };
 
-RenderedImage renderOne(const CompareOptions& o, const std::string& integrator,
-                        const std::string& exrPath, RenderJobResult* job) {
+RenderOptions renderOptions(const CompareOptions& o, const CompareVariant& v,
+                            const std::string& exrPath) {
   RenderOptions ro;
   ro.outFile = exrPath;
-  ro.integrator = integrator;
+  ro.integrator = v.integrator;
+  ro.set = v.set;
   ro.spp = o.spp > 0 ? o.spp : -1;
   ro.timeBudget = o.timeBudget;
   ro.resolution = o.resolution;
   ro.seed = o.seed;
   ro.threads = o.threads;
   ro.quiet = o.quiet;
-  RenderControl control;
+  return ro;
+}
+
+RenderedImage renderOne(const CompareOptions& o, const CompareVariant& v,
+                        const std::string& exrPath, RenderControl& control, RenderJobResult* job) {
+  RenderOptions ro = renderOptions(o, v, exrPath);
   control.timeBudget = o.timeBudget;
   control.progress = !o.quiet;
   RenderedImage out;
@@ -84,6 +123,39 @@ RenderedImage renderOne(const CompareOptions& o, const std::string& integrator,
   return out;
 }
 
+// The technique images of an integrator that records them (one declaring "techniquesdir": bdpt,
+// vcm), for the page's technique grids. They come from a second render with the timed render's
+// seed and spp rather than from the timed render itself: recording them costs time (bdpt on the
+// Cornell box at 256^2: 26% slower) and would tilt an equal-time comparison. Rendering is
+// deterministic, so they are the techniques of the image shown; `identical` checks that.
+void renderTechniques(const CompareOptions& o, const CompareVariant& v, CompareEntry& e,
+                      const Image& timedImage, RenderControl& control) {
+  const std::string dirName = v.fileStem + "-techniques";
+  const std::string dir = (fs::path(o.outDir) / dirName).string();
+  RenderOptions ro = renderOptions(o, v, (fs::path(dir) / (v.fileStem + ".exr")).string());
+  ro.spp = e.job.stats.sppDone;
+  ro.timeBudget = 0;
+  ro.quiet = true;
+  ro.set.emplace_back("techniquesdir", dir);
+  control.timeBudget = 0;
+  control.progress = false;
+  RenderJobResult job = runRenderJob(o.scenePath, ro, control);
+  if (job.stats.interrupted) return;  // the technique images are of fewer samples: not shown
+  e.techniques.directory = dirName;
+  e.techniques.seconds = job.stats.renderSeconds;
+  Image again = readImage(ro.outFile);
+  e.techniques.identical =
+      again.width() == timedImage.width() && again.height() == timedImage.height() &&
+      std::memcmp(again.data(), timedImage.data(), sizeof(RGB) * again.pixelCount()) == 0;
+  // The grids are PREFIX_techniques_KIND.png (integrators/bdpt_technique_images.h).
+  for (const fs::directory_entry& f : fs::directory_iterator(dir)) {
+    std::string file = f.path().filename().string();
+    if (file.find("_techniques_") != std::string::npos && f.path().extension() == ".png")
+      e.techniques.grids.push_back(dirName + "/" + file);
+  }
+  std::sort(e.techniques.grids.begin(), e.techniques.grids.end());
+}
+
 void checkCropsInside(const std::vector<PixelRect>& crops, int w, int h) {
   for (const PixelRect& c : crops)
     if (c.x1 > w || c.y1 > h)
@@ -93,8 +165,12 @@ void checkCropsInside(const std::vector<PixelRect>& crops, int w, int h) {
 
 }  // namespace
 
-CompareResult runCompare(const CompareOptions& o, std::ostream& log) {
+CompareResult runCompare(const CompareOptions& o, std::ostream& log, RenderControl* interrupt) {
   checkOptions(o);
+  std::vector<CompareVariant> variants;
+  for (const std::string& spec : o.integrators) variants.push_back(parseCompareVariant(spec));
+  RenderControl ownControl;
+  RenderControl& control = interrupt ? *interrupt : ownControl;
   std::optional<Image> ref;
   if (!o.refPath.empty()) ref = readImage(o.refPath);  // before any render: fail fast
   // The filter the scene renders with: a larger reference is resampled with it, as `pathlab diff
@@ -110,12 +186,17 @@ CompareResult runCompare(const CompareOptions& o, std::ostream& log) {
   std::vector<Image> images;
   Image refAtSize;                // the reference resampled to the render's size
   std::vector<float> errorSum;   // per pixel, over integrators: where to put automatic crops
-  for (const std::string& name : o.integrators) {
+  for (const CompareVariant& v : variants) {
+    const std::string& name = v.label;
+    if (control.stop.load()) {
+      result.skipped.push_back(name);
+      continue;
+    }
     CompareEntry e;
     e.name = name;
-    e.exrFile = name + ".exr";
-    e.pngFile = name + ".png";
-    RenderedImage r = renderOne(o, name, inDir(e.exrFile), &e.job);
+    e.exrFile = v.fileStem + ".exr";
+    e.pngFile = v.fileStem + ".png";
+    RenderedImage r = renderOne(o, v, inDir(e.exrFile), control, &e.job);
     const Image& image = r.image;
     writeImage(image, inDir(e.pngFile));
     if (images.empty()) {
@@ -143,7 +224,7 @@ CompareResult runCompare(const CompareOptions& o, std::ostream& log) {
             {e.job.stats.sppDone, e.job.stats.renderSeconds, e.diff->rmse, e.diff->relMse});
       std::vector<float> err = relativeErrorPerPixel(image, refAtSize);
       for (size_t i = 0; i < err.size(); ++i) errorSum[i] += err[i];
-      e.errorMapFile = name + "-error.png";
+      e.errorMapFile = v.fileStem + "-error.png";
       writeImage(errorMapImage(err, image.width(), image.height()), inDir(e.errorMapFile));
     }
     if (!o.quiet) {
@@ -152,7 +233,17 @@ CompareResult runCompare(const CompareOptions& o, std::ostream& log) {
       if (e.diff) log << fmt::format("  rmse {:.5e}  relmse {:.5e}", e.diff->rmse, e.diff->relMse);
       log << "\n" << std::flush;
     }
+    if (o.techniques && !control.stop.load() && e.job.stats.sppDone > 0 &&
+        declaresParam(*findIntegrator(v.integrator), "techniquesdir")) {
+      renderTechniques(o, v, e, image, control);
+      if (!o.quiet && !e.techniques.directory.empty())
+        log << fmt::format("{:>12}  technique images in {}/ ({:.3f} s, {})\n", "",
+                           e.techniques.directory, e.techniques.seconds,
+                           e.techniques.identical ? "same image as the timed render"
+                                                  : "NOT the timed render's image");
+    }
     images.push_back(image);
+    e.fileStem = v.fileStem;
     result.entries.push_back(std::move(e));
   }
 
@@ -166,7 +257,7 @@ CompareResult runCompare(const CompareOptions& o, std::ostream& log) {
     // About 192 pixels on the page whatever the crop's size, in whole pixels.
     int factor = std::max(1, 192 / std::max(rect.width(), rect.height()));
     for (size_t i = 0; i < images.size(); ++i) {
-      std::string file = fmt::format("crop{}-{}.png", c, result.entries[i].name);
+      std::string file = fmt::format("crop{}-{}.png", c, result.entries[i].fileStem);
       writeImage(cropEnlarged(images[i], rect, factor), inDir(file));
       result.entries[i].cropFiles.push_back(file);
     }

@@ -72,7 +72,7 @@ std::string compareReportJson(const CompareResult& r, const CompareOptions& o) {
                    quoted(r.referencePngFile));
   j += fmt::format("\"filter\": {},\n\"relMseEpsilon\": {},\n", quoted(r.filterName),
                    number(RelMseEpsilon));
-  j += fmt::format("\"plot\": {},\n", quoted(r.plotFile));
+  j += fmt::format("\"plot\": {},\n\"skipped\": {},\n", quoted(r.plotFile), fileList(r.skipped));
   j += "\"errorMap\": {\"min\": " + number(ErrorMapMin) + ", \"max\": " + number(ErrorMapMax) +
        ", \"stops\": [";
   const auto& stops = errorMapStops();
@@ -92,16 +92,23 @@ std::string compareReportJson(const CompareResult& r, const CompareOptions& o) {
     j += fmt::format(
         "{{\"name\": {}, \"params\": {}, \"exr\": {}, \"png\": {}, \"errorMapPng\": {}, "
         "\"spp\": {}, \"renderSeconds\": {}, \"samplesPerSecond\": {}, \"raysPerSecond\": {}, "
-        "\"peakMemoryMiB\": {}, \"nanSamples\": {}, \"negativeSamples\": {}, \"crops\": {}",
+        "\"peakMemoryMiB\": {}, \"nanSamples\": {}, \"negativeSamples\": {}, \"crops\": {}, "
+        "\"interrupted\": {}",
         quoted(e.name), e.job.integratorParams.empty() ? "{}" : e.job.integratorParams,
         quoted(e.exrFile), quoted(e.pngFile), quoted(e.errorMapFile), s.sppDone, number(t),
         number(t > 0 ? s.cameraSamples / t : 0), number(t > 0 ? s.rays / t : 0),
-        number(e.job.peakMemoryMiB), s.nanSamples, s.negativeSamples, fileList(e.cropFiles));
+        number(e.job.peakMemoryMiB), s.nanSamples, s.negativeSamples, fileList(e.cropFiles),
+        s.interrupted);
     if (e.diff)
       j += fmt::format(", \"rmse\": {}, \"relMse\": {}, \"meanRatio\": [{}, {}, {}]",
                        number(e.diff->rmse), number(e.diff->relMse), number(e.diff->meanRatio.r),
                        number(e.diff->meanRatio.g), number(e.diff->meanRatio.b));
     if (e.rmseVsTime) j += ", \"slope\": " + number(e.rmseVsTime->slope);
+    if (!e.techniques.directory.empty())
+      j += fmt::format(", \"techniques\": {{\"directory\": {}, \"grids\": {}, \"seconds\": {}, "
+                       "\"identical\": {}}}",
+                       quoted(e.techniques.directory), fileList(e.techniques.grids),
+                       number(e.techniques.seconds), e.techniques.identical);
     j += ", \"convergence\": [";
     for (size_t k = 0; k < e.convergence.size(); ++k) {
       const ConvergencePoint& p = e.convergence[k];

@@ -57,6 +57,9 @@ const char* compareReportTemplate() {
 <h2 id="plotTitle">Convergence</h2>
 <div id="plot"></div>
 
+<h2 id="techniquesTitle">Techniques</h2>
+<div id="techniques"></div>
+
 <script type="application/json" id="data">
 @DATA_JSON@
 </script>
@@ -92,12 +95,18 @@ document.getElementById("title").textContent =
 document.getElementById("summary").textContent =
   data.scenePath + "; " + data.budget + ", one integrator after the other on all cores; " +
   (hasRef ? "reference " + data.reference + " (resampled with the scene's " + data.filter +
-            " filter, as `pathlab diff --scene` does)" : "no reference given");
+            " filter, as `pathlab diff --scene` does)" : "no reference given") +
+  (data.integrators.some(it => it.interrupted) || data.skipped.length
+     ? ". INTERRUPTED: " + data.integrators.filter(it => it.interrupted).map(it => it.name)
+         .concat(data.skipped.map(n => n + " (not rendered)")).join(", ") +
+       " did not get the whole budget, so this is not an equal-budget comparison"
+     : "");
 
 // Images with their throughput.
 const images = document.getElementById("images");
 for (const it of data.integrators)
-  images.appendChild(figure(it.png, [it.name, it.spp + " spp in " + fmt(it.renderSeconds, 3) + " s",
+  images.appendChild(figure(it.png, [it.name + (it.interrupted ? " (interrupted)" : ""),
+    it.spp + " spp in " + fmt(it.renderSeconds, 3) + " s",
     si(it.samplesPerSecond) + "samples/s, " + si(it.raysPerSecond) + "rays/s",
     "peak memory " + fmt(it.peakMemoryMiB, 4) + " MiB"], "tm"));
 if (hasRef) images.appendChild(figure(data.referencePng, ["reference", data.reference], "tm"));
@@ -193,6 +202,25 @@ if (data.plot) {
     "(-0.5 is Monte Carlo's rate).", "note"));
 } else {
   document.getElementById("plotTitle").style.display = "none";
+}
+
+// Technique grids (bdpt, vcm): rows by path length k, columns by technique; see the note.
+const withTechniques = data.integrators.filter(it => it.techniques && it.techniques.grids.length);
+const techniques = document.getElementById("techniques");
+if (withTechniques.length === 0) document.getElementById("techniquesTitle").style.display = "none";
+for (const it of withTechniques) {
+  const t = it.techniques;
+  techniques.appendChild(el("p", it.name + ": every technique's contribution, rows by path " +
+    "length k (k = 1 at the top), columns by the number of light vertices s (for merges: the " +
+    "merge at vertex x_(s-1)); each row is exposed for its own length. Weighted images add up to " +
+    "the " + it.name + " image; unweighted ones are each technique's own estimate. Recorded in a " +
+    "second render with the same seed and " + it.spp + " spp (" + fmt(t.seconds, 3) + " s), so " +
+    "recording did not slow the timed render; its image is " +
+    (t.identical ? "bit for bit the one above" : "NOT the one above (a determinism bug)") +
+    ". The EXR of every technique is in " + t.directory + "/.", "note"));
+  const row = el("div", undefined, "row");
+  for (const g of t.grids) row.appendChild(figure(g, [g.replace(/^.*\//, "")], "tm"));
+  techniques.appendChild(row);
 }
 
 // Exposure: CSS brightness scales the sRGB-encoded values; 2^(E/2.2) approximates 2^E in linear.

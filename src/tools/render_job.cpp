@@ -70,7 +70,7 @@ void writeImageOrRescue(const Image& image, const std::string& file) {
     error = e.what();
   }
   std::string rescue = fmt::format("pathlab-rescue-{}.exr", ::getpid());
-  for (const std::filesystem::path dir : {std::filesystem::path("."),
+  for (const std::filesystem::path& dir : {std::filesystem::path("."),
                                           std::filesystem::temp_directory_path()}) {
     std::string path = (dir / rescue).string();
     try {
@@ -149,6 +149,9 @@ RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& 
     result.resumed = true;
   }
   auto lastCheckpoint = std::chrono::steady_clock::now();
+  // The hook is the job's: what a previous job on the same control left there refers to its
+  // locals (`pathlab compare` runs several jobs on one control, for one SIGINT handler).
+  control.passCompleted = nullptr;
   if (!checkpointFile.empty())
     control.passCompleted = [&](const RenderStats& stats) {
       auto now = std::chrono::steady_clock::now();
@@ -170,6 +173,7 @@ RenderJobResult runRenderJob(const std::string& scenePath, const RenderOptions& 
     };
 
   integrator->render(*scene, control, result.stats);
+  control.passCompleted = nullptr;
   result.stats.refusedSplats = scene->film->refusedSplats();
 
   // The checkpoint first: it holds everything, so even if the image cannot be written the render

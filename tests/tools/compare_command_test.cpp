@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -157,6 +158,80 @@ TEST_F(CompareCli, BadInputIsRefusedWithExitStatus1) {
   r = run("compare " + scene_ + " --integrators path --spp 2 --crop 5,5,2,9 -o " + out);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--crop 5,5,2,9"), std::string::npos) << r.err;
+}
+
+// bdpt's technique grid comes from a second render with the timed render's seed and spp: its
+// image must be the timed one bit for bit (the page says so), and the grid files must exist.
+// The path tracer records no techniques, so it gets none.
+TEST_F(CompareCli, TechniqueGridsComeFromARenderOfTheSameImage) {
+  std::string out = path("out");
+  test::CliRun r = run("compare " + scene_ + " --integrators path,bdpt --time 0.3 --quiet -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string data = pageData(slurp(out + "/index.html"));
+  size_t at = data.find("\"techniques\": {\"directory\": \"bdpt-techniques\"");
+  ASSERT_NE(at, std::string::npos) << data;
+  EXPECT_EQ(data.find("\"techniques\"", at + 1), std::string::npos) << "only bdpt has them";
+  EXPECT_NE(data.find("\"identical\": true", at), std::string::npos) << data.substr(at, 300);
+  for (const char* kind : {"weighted", "unweighted"}) {
+    std::string grid = std::string("bdpt-techniques/bdpt_techniques_") + kind + ".png";
+    EXPECT_NE(data.find(grid), std::string::npos) << grid;
+    EXPECT_TRUE(fs::exists(out + "/" + grid)) << grid;
+  }
+  // The identity check can fail: the technique render's own image, against the timed one.
+  Image timed = readImage(out + "/bdpt.exr"), again = readImage(out + "/bdpt-techniques/bdpt.exr");
+  ASSERT_EQ(timed.pixelCount(), again.pixelCount());
+  EXPECT_EQ(0, std::memcmp(timed.data(), again.data(), sizeof(RGB) * timed.pixelCount()));
+
+  r = run("compare " + scene_ + " --integrators bdpt --spp 2 --no-techniques --quiet -o " +
+          path("out2"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(pageData(slurp(path("out2") + "/index.html")).find("\"techniques\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("out2") + "/bdpt-techniques"));
+}
+
+// Veach's MIS comparison is one integrator three times with one technique switched off: each
+// variant renders with its parameter (light-only and BSDF-only differ from MIS, and from each
+// other), under a file name that is also a plain relative URL.
+TEST_F(CompareCli, IntegratorVariantsRenderWithTheirParameters) {
+  std::string out = path("out");
+  test::CliRun r = run("compare " + scene_ +
+                       " --integrators path,path:strategy=light,path:strategy=bsdf --spp 4 "
+                       "--quiet -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string data = pageData(slurp(out + "/index.html"));
+  EXPECT_NE(data.find("{\"name\": \"path:strategy=light\""), std::string::npos) << data;
+  EXPECT_NE(data.find("\"png\": \"path-strategy-bsdf.png\""), std::string::npos) << data;
+  EXPECT_NE(data.find("\"strategy\": \"bsdf\""), std::string::npos) << "effective params";
+  Image mis = readImage(out + "/path.exr"), light = readImage(out + "/path-strategy-light.exr"),
+        bsdf = readImage(out + "/path-strategy-bsdf.exr");
+  auto differ = [](const Image& a, const Image& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(RGB) * a.pixelCount()) != 0;
+  };
+  EXPECT_TRUE(differ(mis, light));
+  EXPECT_TRUE(differ(mis, bsdf));
+  EXPECT_TRUE(differ(light, bsdf));
+
+  for (const char* bad : {"path:nosuch=1", "path:strategy", "path:=light", "nosuch:strategy=light"}) {
+    r = run("compare " + scene_ + " --integrators " + bad + " --spp 1 -o " + path("bad"));
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(path("bad") + "/index.html")) << "refused before rendering";
+  }
+}
+
+// SIGINT during the first render: it writes what it has, the rest is skipped, the page is written
+// for what was rendered and says so, and the exit status is 130.
+TEST_F(CompareCli, InterruptWritesThePageForWhatWasRendered) {
+  std::string out = path("out");
+  test::CliRun r = runInterrupted("compare " + scene_ + " --integrators path,bdpt --time 60 "
+                                  "--quiet -o " + out, 1.5);
+  ASSERT_EQ(r.status, 130) << r.err;
+  EXPECT_NE(r.err.find("not rendered: bdpt"), std::string::npos) << r.err;
+  std::string data = pageData(slurp(out + "/index.html"));
+  EXPECT_NE(data.find("\"skipped\": [\"bdpt\"]"), std::string::npos) << data;
+  EXPECT_NE(data.find("\"interrupted\": true"), std::string::npos) << data;
+  EXPECT_TRUE(fs::exists(out + "/path.exr"));
+  EXPECT_GT(jsonNumber(data, "path", "spp"), 0);
 }
 
 TEST(CompareFigures, LargestErrorRegionsFindTheHotSpotsWithoutOverlap) {
