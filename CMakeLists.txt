@@ -92,6 +92,18 @@ foreach(dir ${test_dirs})
   endif()
 endforeach()
 
+# The compare report in a real browser (headless Chromium, scripts/headless_browser.py): exits
+# 77 (skipped) where chromium is missing or cannot start.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME compare_browser
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/tools/compare_browser_test.py
+            --pathlab $<TARGET_FILE:pathlab>)
+  set_tests_properties(compare_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+else()
+  message(STATUS "python3 not found: no compare_browser test")
+endif()
+
 # Benchmarks (make bench).
 find_package(benchmark QUIET)
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)

@@ -7,6 +7,7 @@ PKGS=(
   libembree-dev libtbb-dev libopenexr-dev libimath-dev libstb-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libboost-dev
   clang-14 libclang-rt-14-dev
+  python3 chromium
 )
 missing=()
 for p in "${PKGS[@]}"; do
