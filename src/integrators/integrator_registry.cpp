@@ -34,8 +34,9 @@ const std::vector<IntegratorInfo>& integratorRegistry() {
     std::vector<IntegratorParamSpec> p = {
         {"maxdepth", "integer", "maximum number of scattering events (default 5)"},
         {"radius", "float",
-         "initial merging radius r_1 (default: radiusfactor x the scene's bounding radius)"},
-        {"radiusfactor", "float", "default r_1 as a fraction of the scene's radius (0.003)"},
+         "initial merging radius r_1 (default: radiusfactor x the median pixel footprint at the "
+         "first hit)"},
+        {"radiusfactor", "float", "default r_1 in pixel footprints (1)"},
         {"alpha", "float", "radius reduction: r_i = r_1 i^((alpha-1)/2), alpha in (0,1] (0.75)"},
         {"lightpathsperiteration", "integer", "light subpaths per iteration (default: pixels)"},
         {"misheuristic", "string", "power (default), balance, none (uniform weights)"},

@@ -10,6 +10,7 @@
 
 #include "core/float_mode.h"
 #include "integrators/bdpt.h"
+#include "integrators/merge_radius.h"
 #include "integrators/technique_sink.h"
 #include "path/bidir_subpaths.h"
 #include "render/bad_samples.h"
@@ -68,11 +69,17 @@ void VcmIntegrator::prepare(const Scene& scene) {
   // per camera sample, so each light path's splat carries pixels / light paths.
   camera_->setCameraToLightPathRatio(float(double(pixels_) / double(lightPaths_)));
   splatScale_ = float(double(pixels_) / double(lightPaths_));
-  // SmallVCM's default: a fraction of the scene's bounding-sphere radius.
+  // The default: radiusfactor pixel footprints at the first hit (integrators/merge_radius.h).
+  pixelFootprint_ = medianPixelFootprint(scene).value_or(0.f);
   Point3f c = (scene.bounds.pMin + scene.bounds.pMax) * 0.5f;
   float sceneRadius = distance(c, scene.bounds.pMax);
-  radius1_ = settings_.radius > 0 ? settings_.radius : settings_.radiusFactor * sceneRadius;
-  if (!(radius1_ > 0)) radius1_ = settings_.radiusFactor;  // a scene without extent
+  if (settings_.radius > 0)
+    radius1_ = settings_.radius;
+  else if (pixelFootprint_ > 0)
+    radius1_ = settings_.radiusFactor * pixelFootprint_;
+  else  // the camera sees nothing: SmallVCM's fraction of the scene's bounding-sphere radius
+    radius1_ = 0.003f * sceneRadius;
+  if (!(radius1_ > 0)) radius1_ = 1;  // nothing seen and no extent: any radius does
   iteration_ = -1;
 }
 
@@ -108,6 +115,7 @@ void VcmIntegrator::render(const Scene& scene, RenderControl& control, RenderSta
   int iterations = stats.sppDone;
   stats.setFigure("iterations", iterations);
   stats.setFigure("light_paths_per_iteration", double(lightPaths_));
+  stats.setFigure("pixel_footprint", pixelFootprint_);
   stats.setFigure("radius_initial", radius1_);
   stats.setFigure("radius_final", radius_);
   stats.setFigure("light_vertices_stored_per_iteration",

@@ -45,8 +45,8 @@ struct VcmSettings {
   int maxDepth = 5;
   MisHeuristic mis = MisHeuristic::Power;
   int rrStartDepth = 1;            // as the path tracer and BDPT
-  float radius = 0;                // r_1; 0 = default (radiusFactor x the scene's bounding radius)
-  float radiusFactor = 0.003f;     // SmallVCM's default
+  float radius = 0;                // r_1; 0 = default (radiusFactor x the median pixel footprint)
+  float radiusFactor = 1;          // in pixel footprints (merge_radius.h)
   float alpha = 0.75f;
   long lightPaths = 0;             // per iteration; 0 = one per pixel
   bool writeTechniques = false;
@@ -104,6 +104,7 @@ class VcmIntegrator final : public CameraPathIntegrator {
   long pixels_ = 0, lightPaths_ = 0;
   int iteration_ = -1;
   float radius1_ = 0, radius_ = 0;
+  float pixelFootprint_ = 0;  // median, at the first hit (merge_radius.h); 0 = none seen
   MisSettings mis_;
   float mergeNormalization_ = 0;   // 1 / (n_VM pi r^2)
   float splatScale_ = 1;           // pixels / light paths
