@@ -6,6 +6,7 @@ messages on its fd 3 and writes them on its fd 4 (no websockets, no HTTP port). 
 tests/tools/compare_browser_test.py, and from the command line for README screenshots:
 
     python3 scripts/headless_browser.py screenshot PAGE.html OUT.png [--width 1280]
+        [--max-height PX]
 
 The browser is found as `chromium` on PATH, or as $PATHLAB_CHROMIUM. Every wait has a timeout,
 and the browser (its whole process group) and its temporary profile directory are removed when
@@ -538,6 +539,8 @@ def screenshot_main(argv):
     ap.add_argument("--width", type=int, default=1280)
     ap.add_argument("--height", type=int, default=900, help="initial viewport height")
     ap.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT)
+    ap.add_argument("--max-height", type=int, default=16384,
+                    help="cut the page off below this many CSS pixels (README screenshots)")
     a = ap.parse_args(argv)
     if not os.path.exists(a.page):
         print("headless_browser: no such page: %s" % a.page, file=sys.stderr)
@@ -549,7 +552,7 @@ def screenshot_main(argv):
             page.navigate(file_url(a.page))
             if not page.wait_for_images():
                 print("headless_browser: warning: not every image settled", file=sys.stderr)
-            png = page.full_page_screenshot()
+            png = page.full_page_screenshot(max_height=a.max_height)
             for msg in page.console_errors + page.failed_requests:
                 print("headless_browser: warning: %s" % msg, file=sys.stderr)
     except BrowserUnavailable as e:

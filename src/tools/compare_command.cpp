@@ -233,8 +233,17 @@ CompareResult runCompare(const CompareOptions& o, std::ostream& log, RenderContr
       if (e.diff) log << fmt::format("  rmse {:.5e}  relmse {:.5e}", e.diff->rmse, e.diff->relMse);
       log << "\n" << std::flush;
     }
-    if (o.techniques && !control.stop.load() && e.job.stats.sppDone > 0 &&
-        declaresParam(*findIntegrator(v.integrator), "techniquesdir")) {
+    const bool recordsTechniques = declaresParam(*findIntegrator(v.integrator), "techniquesdir");
+    const long pixels = long(image.width()) * image.height();
+    if (o.techniques && recordsTechniques && pixels > o.techniquesMaxPixels &&
+        result.techniquesSkipped.empty())
+      result.techniquesSkipped = fmt::format(
+          "No technique grids at {}x{}: over {} pixels their images take too much space (about "
+          "400 MB at 1024x1024). Compare at --resolution 512x512 or less, or render one "
+          "integrator with pathlab render --write-techniques DIR.",
+          image.width(), image.height(), o.techniquesMaxPixels);
+    if (o.techniques && recordsTechniques && pixels <= o.techniquesMaxPixels &&
+        !control.stop.load() && e.job.stats.sppDone > 0) {
       renderTechniques(o, v, e, image, control);
       if (!o.quiet && !e.techniques.directory.empty())
         log << fmt::format("{:>12}  technique images in {}/ ({:.3f} s, {})\n", "",

@@ -33,7 +33,10 @@ struct CompareOptions {
   std::optional<uint64_t> seed;
   int threads = 0;     // 0 = all cores
   bool quiet = false;  // no progress or per-integrator lines
-  bool techniques = true;  // technique grids of the integrators that record them (bdpt, vcm)
+  // Technique grids of the integrators that record them (bdpt, vcm), up to this many pixels
+  // (their EXRs take ~100 MB and the grid PNG ~3600x2600 at 512x512).
+  bool techniques = true;
+  long techniquesMaxPixels = 512 * 512;
 };
 
 // Error against the reference after `spp` samples per pixel, `seconds` into the render.
@@ -88,6 +91,7 @@ struct CompareResult {
   std::string filterName;        // the pixel filter the reference was resampled with
   std::string htmlPath;          // DIR/index.html
   std::vector<std::string> skipped;  // not rendered: the comparison was interrupted before them
+  std::string techniquesSkipped;     // why no technique grids were recorded; "" = not skipped
   bool interrupted() const {
     return !skipped.empty() ||
            std::any_of(entries.begin(), entries.end(),

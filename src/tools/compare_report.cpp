@@ -72,7 +72,8 @@ std::string compareReportJson(const CompareResult& r, const CompareOptions& o) {
                    quoted(r.referencePngFile));
   j += fmt::format("\"filter\": {},\n\"relMseEpsilon\": {},\n", quoted(r.filterName),
                    number(RelMseEpsilon));
-  j += fmt::format("\"plot\": {},\n\"skipped\": {},\n", quoted(r.plotFile), fileList(r.skipped));
+  j += fmt::format("\"plot\": {},\n\"skipped\": {},\n\"techniquesSkipped\": {},\n",
+                   quoted(r.plotFile), fileList(r.skipped), quoted(r.techniquesSkipped));
   j += "\"errorMap\": {\"min\": " + number(ErrorMapMin) + ", \"max\": " + number(ErrorMapMax) +
        ", \"stops\": [";
   const auto& stops = errorMapStops();

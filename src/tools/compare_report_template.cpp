@@ -18,6 +18,7 @@ const char* compareReportTemplate() {
   .row { display: flex; flex-wrap: wrap; gap: 12px; align-items: flex-start; }
   figure { margin: 0; background: #fff; padding: 6px; border: 1px solid #ddd; }
   figure img { display: block; image-rendering: pixelated; max-width: 100%; }
+  #images figure img, #maps figure img { max-width: 320px; }  /* full size: click, or the flip */
   figcaption { font-size: 12px; margin-top: 4px; } figcaption b { font-size: 13px; }
   table { border-collapse: collapse; background: #fff; }
   th, td { border: 1px solid #ddd; padding: 3px 8px; text-align: right; }
@@ -80,10 +81,12 @@ function si(v) {
   return v.toPrecision(3) + " ";
 }
 function figure(src, lines, cls) {
-  const f = el("figure"), img = el("img");
+  const f = el("figure"), img = el("img"), a = el("a");
   img.src = src; img.alt = lines[0];
   if (cls) img.className = cls;
-  f.appendChild(img);
+  a.href = src; a.title = "open " + src + " at full size";
+  a.appendChild(img);
+  f.appendChild(a);
   const c = el("figcaption");
   lines.forEach((l, i) => { c.appendChild(i === 0 ? el("b", l) : el("span", l)); c.appendChild(el("br")); });
   f.appendChild(c);
@@ -124,7 +127,7 @@ let pinned = false, hovering = false;
 function showFlip() {
   const s = sources[Number((hovering !== pinned) ? flipB.value : flipA.value)];
   flip.src = s[1];
-  flip.width = Math.max(data.width, Math.min(768, 3 * data.width));
+  flip.width = Math.min(Math.max(data.width, Math.min(768, 3 * data.width)), 1024);
   document.getElementById("flipLabel").textContent = "showing " + s[0];
 }
 flip.addEventListener("mouseenter", () => { hovering = true; showFlip(); });
@@ -152,7 +155,7 @@ if (!hasRef) {
     tr.appendChild(el("td", fmt(it.renderSeconds, 3)));
     tr.appendChild(el("td", fmt(it.rmse), it.rmse === best("rmse") ? "best" : ""));
     tr.appendChild(el("td", fmt(it.relMse), it.relMse === best("relMse") ? "best" : ""));
-    tr.appendChild(el("td", it.meanRatio.map(v => Number(v).toFixed(4)).join(" ")));
+    tr.appendChild(el("td", it.meanRatio.map(v => v === null ? "-" : Number(v).toFixed(4)).join(" ")));
     tr.appendChild(el("td", it.slope === undefined ? "-" : Number(it.slope).toFixed(2)));
     table.appendChild(tr);
   }
@@ -207,7 +210,9 @@ if (data.plot) {
 // Technique grids (bdpt, vcm): rows by path length k, columns by technique; see the note.
 const withTechniques = data.integrators.filter(it => it.techniques && it.techniques.grids.length);
 const techniques = document.getElementById("techniques");
-if (withTechniques.length === 0) document.getElementById("techniquesTitle").style.display = "none";
+if (withTechniques.length === 0 && data.techniquesSkipped === "")
+  document.getElementById("techniquesTitle").style.display = "none";
+if (data.techniquesSkipped !== "") techniques.appendChild(el("p", data.techniquesSkipped, "note"));
 for (const it of withTechniques) {
   const t = it.techniques;
   techniques.appendChild(el("p", it.name + ": every technique's contribution, rows by path " +

@@ -168,8 +168,12 @@ std::string logLogPlotSvg(const std::vector<LogLogSeries>& series, const LogLogP
   if (!o.title.empty()) svg += text(left + pw / 2, 26, o.title, "middle", 15);
 
   // Ticks: grid line, tick mark and label.
+  // Ticks at the data's x values when they are few and whole numbers (spp counts: 1, 4, 16 ...);
+  // measured x values (render times) get decade ticks, which read as numbers.
   std::vector<double> xt;
-  if (!xValues.empty() && xValues.size() <= 12)
+  const bool wholeX = std::all_of(xValues.begin(), xValues.end(),
+                                  [](double v) { return v == std::round(v); });
+  if (!xValues.empty() && xValues.size() <= 12 && wholeX)
     for (double v : xValues) xt.push_back(std::log10(v));
   else
     xt = decadeTicks(xlo, xhi);
@@ -181,7 +185,12 @@ std::string logLogPlotSvg(const std::vector<LogLogSeries>& series, const LogLogP
   for (double t : xt) svg += line(px(t), top + ph, px(t), top + ph + 5, "");
   for (double t : yt) svg += line(left - 5, py(t), left, py(t), "");
   svg += "</g>\n";
-  for (double t : xt) svg += text(px(t), top + ph + 18, tickLabel(std::pow(10.0, t)), "middle", 11);
+  double lastLabelX = -1e9;  // labels closer than 36 px to the previous one are left out
+  for (double t : xt) {
+    if (px(t) - lastLabelX < 36) continue;
+    svg += text(px(t), top + ph + 18, tickLabel(std::pow(10.0, t)), "middle", 11);
+    lastLabelX = px(t);
+  }
   for (double t : yt) {
     // With 1..9 ticks only 1, 2, 3, 5 are labelled: the others are too close together at the top
     // of a decade to carry a label.

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -187,6 +188,24 @@ TEST_F(CompareCli, TechniqueGridsComeFromARenderOfTheSameImage) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(pageData(slurp(path("out2") + "/index.html")).find("\"techniques\""), std::string::npos);
   EXPECT_FALSE(fs::exists(path("out2") + "/bdpt-techniques"));
+}
+
+// Over techniquesMaxPixels (512x512 by default: 400 MB of technique EXRs at 1024x1024) the grids
+// are skipped, and the page says why instead of silently showing none.
+TEST_F(CompareCli, TechniqueGridsAreSkippedWithANoteForLargeImages) {
+  CompareOptions o;
+  o.scenePath = scene_;
+  o.integrators = {"bdpt"};
+  o.spp = 1;
+  o.outDir = path("out");
+  o.quiet = true;
+  o.techniquesMaxPixels = 40 * 32 - 1;
+  std::ostringstream log;
+  CompareResult r = runCompare(o, log);
+  EXPECT_NE(r.techniquesSkipped.find("No technique grids at 40x32"), std::string::npos);
+  EXPECT_TRUE(r.entries.at(0).techniques.directory.empty());
+  EXPECT_FALSE(fs::exists(path("out") + "/bdpt-techniques"));
+  EXPECT_NE(slurp(r.htmlPath).find("No technique grids at 40x32"), std::string::npos);
 }
 
 // Veach's MIS comparison is one integrator three times with one technique switched off: each
