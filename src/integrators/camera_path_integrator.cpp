@@ -194,6 +194,7 @@ void CameraPathIntegrator::render(const Scene& scene, RenderControl& control, Re
     s0 = s1;
     ++pass;
     if (pass >= 2) passLen = std::min(passLen * 2, 16);
+    if (timeMode && control.sppLimit > 0 && s0 >= control.sppLimit) break;
     if (timeMode && elapsed >= control.timeBudget) {
       stats.timeLimited = true;
       break;

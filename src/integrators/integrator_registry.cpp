@@ -36,7 +36,7 @@ const std::vector<IntegratorInfo>& integratorRegistry() {
         {"radius", "float",
          "initial merging radius r_1 (default: radiusfactor x the median pixel footprint at the "
          "first hit)"},
-        {"radiusfactor", "float", "default r_1 in pixel footprints (1)"},
+        {"radiusfactor", "float", "default r_1 in pixel footprints (0.5)"},
         {"alpha", "float", "radius reduction: r_i = r_1 i^((alpha-1)/2), alpha in (0,1] (0.75)"},
         {"lightpathsperiteration", "integer", "light subpaths per iteration (default: pixels)"},
         {"misheuristic", "string", "power (default), balance, none (uniform weights)"},

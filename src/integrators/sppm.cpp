@@ -173,6 +173,7 @@ void SppmIntegrator::render(const Scene& scene, RenderControl& control, RenderSt
       break;
     }
     const double elapsed = secondsSince(t0);
+    if (timeMode && control.sppLimit > 0 && state_.iterations >= control.sppLimit) break;
     if (timeMode && elapsed >= control.timeBudget) {
       stats.timeLimited = true;
       break;

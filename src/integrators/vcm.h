@@ -46,7 +46,7 @@ struct VcmSettings {
   MisHeuristic mis = MisHeuristic::Power;
   int rrStartDepth = 1;            // as the path tracer and BDPT
   float radius = 0;                // r_1; 0 = default (radiusFactor x the median pixel footprint)
-  float radiusFactor = 1;          // in pixel footprints (merge_radius.h)
+  float radiusFactor = 0.5f;       // in pixel footprints (merge_radius.h)
   float alpha = 0.75f;
   long lightPaths = 0;             // per iteration; 0 = one per pixel
   bool writeTechniques = false;

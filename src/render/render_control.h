@@ -50,6 +50,10 @@ struct PathCounters {
 struct RenderControl {
   std::atomic<bool> stop{false};  // set by SIGINT: finish tiles in flight, then stop
   double timeBudget = 0;          // seconds; 0 = render all spp
+  // With a time budget, also stop once this many spp are done (0: no limit). The sampler keeps
+  // the spp it has in time mode (the file's), so a time-limited render can be repeated exactly:
+  // `pathlab compare` re-renders bdpt to the timed render's spp to record its techniques.
+  int sppLimit = 0;
   int threads = 0;                // 0 = all cores
   bool progress = true;           // live progress line (only drawn on a terminal)
   // Called by the render loop between passes, when no sample is in flight, so the film and

@@ -133,13 +133,16 @@ void renderTechniques(const CompareOptions& o, const CompareVariant& v, CompareE
   const std::string dirName = v.fileStem + "-techniques";
   const std::string dir = (fs::path(o.outDir) / dirName).string();
   RenderOptions ro = renderOptions(o, v, (fs::path(dir) / (v.fileStem + ".exr")).string());
-  ro.spp = e.job.stats.sppDone;
-  ro.timeBudget = 0;
   ro.quiet = true;
   ro.set.emplace_back("techniquesdir", dir);
-  control.timeBudget = 0;
+  // The same sampler set-up as the timed render: in time mode the sampler keeps the file's spp
+  // (zsobol, say, would round another --spp down to a power of two), so repeat the time mode
+  // with the timed render's spp as the limit instead.
+  control.timeBudget = ro.timeBudget > 0 ? 1e30 : 0;
+  control.sppLimit = ro.timeBudget > 0 ? e.job.stats.sppDone : 0;
   control.progress = false;
   RenderJobResult job = runRenderJob(o.scenePath, ro, control);
+  control.sppLimit = 0;
   if (job.stats.interrupted) return;  // the technique images are of fewer samples: not shown
   e.techniques.directory = dirName;
   e.techniques.seconds = job.stats.renderSeconds;
@@ -257,7 +260,20 @@ CompareResult runCompare(const CompareOptions& o, std::ostream& log, RenderContr
   }
 
   result.crops = o.crops;
-  if (result.crops.empty() && ref) {
+  if (result.crops.empty() && !ref && images.size() >= 2) {
+    // No reference: where the integrators differ most, from each other's mean (the glass a
+    // light tracer cannot see, one integrator's fireflies).
+    Image mean(result.width, result.height);
+    for (const Image& img : images)
+      for (size_t i = 0; i < mean.pixelCount(); ++i)
+        mean.data()[i] += img.data()[i] * (1.f / float(images.size()));
+    errorSum.assign(mean.pixelCount(), 0.f);
+    for (const Image& img : images) {
+      std::vector<float> err = relativeErrorPerPixel(img, mean);
+      for (size_t i = 0; i < err.size(); ++i) errorSum[i] += err[i];
+    }
+  }
+  if (result.crops.empty() && !errorSum.empty()) {
     result.crops = largestErrorRegions(errorSum, result.width, result.height, 2);
     result.cropsChosenAutomatically = true;
   }
@@ -297,6 +313,7 @@ CompareResult runCompare(const CompareOptions& o, std::ostream& log, RenderContr
     writeTextFileAtomic(inDir(result.plotFile), logLogPlotSvg(series, po));
   }
 
+  writeTextFileAtomic(inDir("summary.md"), compareSummaryMarkdown(result, o));
   result.htmlPath = inDir("index.html");
   writeTextFileAtomic(result.htmlPath, compareReportHtml(result, o));
   return result;

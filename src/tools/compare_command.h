@@ -99,7 +99,7 @@ struct CompareResult {
   }
 };
 
-// Renders, measures and writes DIR/index.html with NAME.exr, NAME.png, NAME-error.png,
+// Renders, measures and writes DIR/index.html (and its table as DIR/summary.md) with NAME.exr, NAME.png, NAME-error.png,
 // cropI-NAME.png, reference.png, cropI-reference.png and convergence.svg beside it. Throws
 // InputError for bad input (unknown integrator: the message lists the known ones; both or neither
 // of time and spp; an unreadable reference) before rendering anything where it can; images

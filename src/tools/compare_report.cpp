@@ -122,6 +122,33 @@ std::string compareReportJson(const CompareResult& r, const CompareOptions& o) {
   return j;
 }
 
+std::string compareSummaryMarkdown(const CompareResult& r, const CompareOptions& o) {
+  std::string md = fmt::format("{} at {}x{}, {}", sceneName(o.scenePath), r.width, r.height,
+                               o.timeBudget > 0 ? fmt::format("{:g} s each", o.timeBudget)
+                                                : fmt::format("{} spp each", o.spp));
+  md += o.refPath.empty() ? ", no reference\n\n" : ", reference " + o.refPath + "\n\n";
+  md += "| integrator | spp | render s | samples/s | rays/s | peak MiB |";
+  md += o.refPath.empty() ? "\n|---|---|---|---|---|---|\n"
+                          : " RMSE | relMSE | mean ratio R G B | RMSE-vs-time slope |\n"
+                            "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CompareEntry& e : r.entries) {
+    const RenderStats& s = e.job.stats;
+    const double t = s.renderSeconds;
+    md += fmt::format("| {}{} | {} | {:.2f} | {:.3g} | {:.3g} | {:.1f} |", e.name,
+                      s.interrupted ? " (interrupted)" : "", s.sppDone, t,
+                      t > 0 ? s.cameraSamples / t : 0.0, t > 0 ? s.rays / t : 0.0,
+                      e.job.peakMemoryMiB);
+    if (e.diff)
+      md += fmt::format(" {:.5g} | {:.5g} | {:.4f} {:.4f} {:.4f} | {} |", e.diff->rmse,
+                        e.diff->relMse, e.diff->meanRatio.r, e.diff->meanRatio.g,
+                        e.diff->meanRatio.b,
+                        e.rmseVsTime ? fmt::format("{:.2f}", e.rmseVsTime->slope) : "-");
+    md += "\n";
+  }
+  for (const std::string& name : r.skipped) md += "| " + name + " (not rendered) |\n";
+  return md;
+}
+
 std::string compareReportHtml(const CompareResult& r, const CompareOptions& o) {
   std::string html = compareReportTemplate();
   auto fill = [&html](const std::string& key, const std::string& value) {

@@ -18,6 +18,11 @@ std::string compareReportJson(const CompareResult& result, const CompareOptions&
 // The template with @TITLE@ and @DATA_JSON@ filled in.
 std::string compareReportHtml(const CompareResult& result, const CompareOptions& options);
 
+// The page's table as Markdown (DIR/summary.md): one row per integrator with spp, render time,
+// throughput, peak memory and, with a reference, RMSE, relMSE, mean ratio and the RMSE-vs-time
+// slope, for pasting into notes and papers.
+std::string compareSummaryMarkdown(const CompareResult& result, const CompareOptions& options);
+
 // The page template (compare_report_template.cpp).
 const char* compareReportTemplate();
 

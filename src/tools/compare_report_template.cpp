@@ -18,7 +18,7 @@ const char* compareReportTemplate() {
   .row { display: flex; flex-wrap: wrap; gap: 12px; align-items: flex-start; }
   figure { margin: 0; background: #fff; padding: 6px; border: 1px solid #ddd; }
   figure img { display: block; image-rendering: pixelated; max-width: 100%; }
-  #images figure img, #maps figure img { max-width: 320px; }  /* full size: click, or the flip */
+  #images figure img, #maps figure img { max-width: 280px; }  /* full size: click, or the flip */
   figcaption { font-size: 12px; margin-top: 4px; } figcaption b { font-size: 13px; }
   table { border-collapse: collapse; background: #fff; }
   th, td { border: 1px solid #ddd; padding: 3px 8px; text-align: right; }
@@ -40,12 +40,6 @@ const char* compareReportTemplate() {
 <h2>Images</h2>
 <div id="images" class="row"></div>
 
-<h2>Flip</h2>
-<p><label>A <select id="flipA"></select></label> <label>B <select id="flipB"></select></label>
-  <span class="note">hover the image to see B, click to keep it, key <code>f</code> flips</span></p>
-<img id="flip" class="tm" alt="flip viewer">
-<div id="flipLabel" class="note"></div>
-
 <h2>Error against the reference</h2>
 <div id="errors"></div>
 
@@ -57,6 +51,12 @@ const char* compareReportTemplate() {
 
 <h2 id="plotTitle">Convergence</h2>
 <div id="plot"></div>
+
+<h2>Flip</h2>
+<p><label>A <select id="flipA"></select></label> <label>B <select id="flipB"></select></label>
+  <span class="note">hover the image to see B, click to keep it, key <code>f</code> flips</span></p>
+<img id="flip" class="tm" alt="flip viewer">
+<div id="flipLabel" class="note"></div>
 
 <h2 id="techniquesTitle">Techniques</h2>
 <div id="techniques"></div>
@@ -186,10 +186,12 @@ if (!hasRef) {
 // Crops, enlarged with nearest neighbour.
 const crops = document.getElementById("crops");
 if (data.crops.length === 0)
-  crops.appendChild(el("p", "No crops: give --crop x0,y0,x1,y1, or a reference to choose them.", "note"));
+  crops.appendChild(el("p", "No crops: give --crop x0,y0,x1,y1 (or a reference, or two integrators, to choose them).", "note"));
 data.crops.forEach((c, i) => {
   crops.appendChild(el("p", "pixels x " + c.x0 + ".." + c.x1 + ", y " + c.y0 + ".." + c.y1 +
-    (data.cropsAutomatic ? " (chosen automatically: the integrators' summed error is largest here)" : ""), "note"));
+    (data.cropsAutomatic ? (hasRef ? " (chosen automatically: the integrators' summed error is largest here)"
+                                   : " (chosen automatically: the integrators differ most from their mean here)")
+                         : ""), "note"));
   const row = el("div", undefined, "row");
   for (const it of data.integrators) row.appendChild(figure(it.crops[i], [it.name], "tm"));
   if (c.reference) row.appendChild(figure(c.reference, ["reference"], "tm"));

@@ -75,7 +75,7 @@ double figure(const RenderResult& r, const std::string& name) {
 
 // A huge plane far behind the camera changes the scene's bounding sphere by a factor of ~1000
 // (SmallVCM's default radius with it) but not a pixel of what the camera sees: the default radius
-// must not move, and it is radiusfactor footprints.
+// must not move, and it is radiusfactor (0.5) footprints.
 TEST(MergeRadius, VcmDefaultIgnoresGeometryOutOfView) {
   const std::string opts = R"(Film "rgb" "integer xresolution" [ 32 ] "integer yresolution" [ 32 ]
 Sampler "independent" "integer pixelsamples" [ 1 ])";
@@ -87,7 +87,7 @@ Sampler "independent" "integer pixelsamples" [ 1 ])";
   opt.integrator = "vcm";
   RenderResult a = test::renderText(box, opt), b = test::renderText(far, opt);
   EXPECT_EQ(figure(a, "radius_initial"), figure(b, "radius_initial"));
-  EXPECT_EQ(figure(a, "radius_initial"), figure(a, "pixel_footprint"));  // radiusfactor 1
+  EXPECT_FLOAT_EQ(figure(a, "radius_initial"), 0.5f * figure(a, "pixel_footprint"));  // default
   EXPECT_GT(figure(a, "pixel_footprint"), 0);
   const Bounds3f bounds = build(far)->bounds;  // (the plane did enlarge the bounds)
   EXPECT_GT(distance(bounds.pMin, bounds.pMax), 1e3);

@@ -107,6 +107,17 @@ TEST_F(CompareCli, PageNumbersAreThoseOfDiffAndEveryReferencedFileExists) {
   EXPECT_EQ(page.find("http://"), std::string::npos);  // nothing from the network
   EXPECT_EQ(page.find("https://"), std::string::npos);
 
+  // summary.md: the same numbers as a Markdown table, one row per integrator.
+  const std::string md = slurp(out + "/summary.md");
+  for (const char* name : {"path", "lighttracer", "bdpt"}) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(md, m, std::regex(std::string("\\| ") + name +
+                                                    " \\| 16 \\|[^\n]*\\| ([0-9.e+-]+) \\| ([0-9.e+-]+) \\| [0-9.]+ [0-9.]+ [0-9.]+ \\|")))
+        << name << "\n" << md;
+    EXPECT_NEAR(std::stod(m[1]), jsonNumber(html, name, "rmse"), 1e-4 * jsonNumber(html, name, "rmse"));
+    EXPECT_NEAR(std::stod(m[2]), jsonNumber(html, name, "relMse"), 1e-4 * jsonNumber(html, name, "relMse"));
+  }
+
   test::SvgCheck svg = test::checkSvg(slurp(out + "/convergence.svg"));
   ASSERT_TRUE(svg.wellFormed) << svg.error;
   EXPECT_EQ(svg.elementCounts["polyline"], 3);
@@ -164,9 +175,13 @@ TEST_F(CompareCli, BadInputIsRefusedWithExitStatus1) {
 // bdpt's technique grid comes from a second render with the timed render's seed and spp: its
 // image must be the timed one bit for bit (the page says so), and the grid files must exist.
 // The path tracer records no techniques, so it gets none.
+// With zsobol, whose layout depends on its spp (another --spp is rounded down to a power of two),
+// so the second render must repeat the time mode with an spp limit, not ask for --spp N.
 TEST_F(CompareCli, TechniqueGridsComeFromARenderOfTheSameImage) {
-  std::string out = path("out");
-  test::CliRun r = run("compare " + scene_ + " --integrators path,bdpt --time 0.3 --quiet -o " + out);
+  std::string out = path("out"), text = kBox;
+  text.replace(text.find("\"independent\""), 13, "\"zsobol\"");
+  const std::string scene = write("box-zsobol.pbrt", text);
+  test::CliRun r = run("compare " + scene + " --integrators path,bdpt --time 0.3 --quiet -o " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   std::string data = pageData(slurp(out + "/index.html"));
   size_t at = data.find("\"techniques\": {\"directory\": \"bdpt-techniques\"");
@@ -188,6 +203,36 @@ TEST_F(CompareCli, TechniqueGridsComeFromARenderOfTheSameImage) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(pageData(slurp(path("out2") + "/index.html")).find("\"techniques\""), std::string::npos);
   EXPECT_FALSE(fs::exists(path("out2") + "/bdpt-techniques"));
+}
+
+// Without a reference the automatic crops go where the integrators differ most from their mean:
+// a glass sphere in the middle of the box, black for the light tracer (no connection to the
+// camera through a specular vertex), lit for the path tracer.
+TEST_F(CompareCli, WithoutReferenceCropsGoWhereTheIntegratorsDiffer) {
+  const std::string glass = test::closedBoxScene(R"(Film "rgb" "integer xresolution" [ 40 ] "integer yresolution" [ 32 ]
+Sampler "independent" "integer pixelsamples" [ 16 ]
+Integrator "path" "integer maxdepth" [ 4 ])", R"(Material "dielectric" "float eta" [ 1.5 ]
+Shape "sphere" "float radius" [ 0.4 ]
+)", /*lightFacingDown=*/true);
+  std::string out = path("out");
+  test::CliRun r = run("compare " + write("glass.pbrt", glass) +
+                       " --integrators path,lighttracer --spp 16 --quiet -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string data = pageData(slurp(out + "/index.html"));
+  EXPECT_NE(data.find("\"cropsAutomatic\": true"), std::string::npos) << data;
+  // The sphere projects to about 5 pixels around the image centre (20, 16): one of the two crops
+  // holds it.
+  std::regex rect("\"x0\": (\\d+), \"y0\": (\\d+), \"x1\": (\\d+), \"y1\": (\\d+)");
+  int crops = 0, holdSphere = 0;
+  for (auto it = std::sregex_iterator(data.begin(), data.end(), rect); it != std::sregex_iterator();
+       ++it, ++crops) {
+    const std::smatch& m = *it;
+    holdSphere += std::stoi(m[1]) <= 17 && std::stoi(m[3]) >= 23 && std::stoi(m[2]) <= 13 &&
+                  std::stoi(m[4]) >= 19;
+  }
+  EXPECT_GE(crops, 1);  // a second 16-pixel square may not fit beside the first in 40x32
+  EXPECT_EQ(holdSphere, 1) << data.substr(data.find("\"crops\""), 200);
+  EXPECT_TRUE(fs::exists(out + "/crop0-lighttracer.png"));
 }
 
 // Over techniquesMaxPixels (512x512 by default: 400 MB of technique EXRs at 1024x1024) the grids
