@@ -17,6 +17,8 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -44,6 +46,22 @@ constexpr double PbrtCornellSamplesPerSecond = 457e3;
 constexpr double CornellTargetSeconds = 74;  // half of pbrt-v4's time
 constexpr double CornellFullSamples = 1024.0 * 1024.0 * 64.0;
 
+// The shared real scenes for profiling (../shared/scenes/README.md), with their full resolutions.
+struct RealScene {
+  const char* name;
+  int width, height;
+};
+constexpr std::array<RealScene, 5> RealSceneList = {{{"staircase", 720, 1280},
+                                                     {"material-testball", 1280, 720},
+                                                     {"classroom", 1280, 720},
+                                                     {"spaceship", 1280, 720},
+                                                     {"dining-room", 960, 540}}};
+const std::vector<std::string> RealScenes = [] {
+  std::vector<std::string> names;
+  for (const RealScene& s : RealSceneList) names.push_back(s.name);
+  return names;
+}();
+
 struct Flags {
   bool quick = false;
   std::vector<std::string> scenes;  // empty: all
@@ -58,7 +76,9 @@ void usage() {
       "                     [--rays N] [--repeats N] [--threads N]\n"
       "  scenes: cornell-box (../shared, 1024x1024 64 spp; --quick: 256x256), mesh-1m "
       "(generated),\n"
-      "          demo (scenes/demo at 256x256, 16 spp)\n"
+      "          demo (scenes/demo at 256x256, 16 spp),\n"
+      "          staircase, material-testball, classroom, spaceship, dining-room (../shared,\n"
+      "          1/4 resolution, 16 spp; --quick: 1/8, 4 spp)\n"
       "  --shared DIR   the shared scenes folder (default: <source dir>/../shared)\n"
       "  --scene-dir DIR  write the generated mesh scene there and keep it (default: a\n"
       "                 temporary folder, removed at exit)\n"
@@ -107,8 +127,10 @@ Flags parseFlags(int argc, char** argv) {
     }
   }
   for (const std::string& n : f.scenes)
-    if (n != "cornell-box" && n != "mesh-1m" && n != "demo")
-      throw InputError("unknown scene \"" + n + "\" (cornell-box, mesh-1m, demo)");
+    if (n != "cornell-box" && n != "mesh-1m" && n != "demo" &&
+        std::find(RealScenes.begin(), RealScenes.end(), n) == RealScenes.end())
+      throw InputError("unknown scene \"" + n + "\" (cornell-box, mesh-1m, demo, staircase, "
+                       "material-testball, classroom, spaceship, dining-room)");
   return f;
 }
 
@@ -239,6 +261,20 @@ int main(int argc, char** argv) {
       c.options.resolution = {256, 256};
       c.options.spp = 16;
       c.options.integrator = "path";  // the raw-Embree comparison records path-tracer rays
+      cases.push_back(c);
+    }
+    for (const RealScene& rs : RealSceneList) {
+      if (!wanted(flags, rs.name)) continue;
+      fs::path file = shared / "scenes" / rs.name / "scene.pbrt";
+      if (!fs::exists(file)) {
+        std::printf("%s: %s not found, skipped (use --shared DIR)\n", rs.name, file.string().c_str());
+        continue;
+      }
+      SceneCase c{rs.name, file.string(), {}};
+      const int div = flags.quick ? 8 : 4;
+      c.options.resolution = {rs.width / div, rs.height / div};
+      c.options.spp = flags.quick ? 4 : 16;
+      c.options.integrator = "path";  // their own; the raw-Embree comparison records its rays
       cases.push_back(c);
     }
     for (SceneCase& c : cases) c.options.quiet = true;
