@@ -16,7 +16,8 @@ struct TriangleMesh {
   std::vector<int> indices;  // 3 per triangle
   // pbrt-v4 orientation rule: the geometric normal is cross(p1-p0, p2-p0), flipped if
   // reverseOrientation XOR transformSwapsHandedness; if shading normals exist, the geometric
-  // normal is flipped to their hemisphere instead (pbrt-v4 Triangle::InteractionFromIntersection).
+  // normal is flipped to their hemisphere instead (pbrt-v4 Triangle::InteractionFromIntersection),
+  // and ReverseOrientation has already negated them (meshFromShape, as pbrt-v4's TriangleMesh).
   bool reverseOrientation = false;
   bool transformSwapsHandedness = false;
 

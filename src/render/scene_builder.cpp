@@ -93,6 +93,13 @@ std::shared_ptr<TriangleMesh> meshFromShape(const ShapeEntity& sh, bool lenient)
   for (const auto& q : mesh->p)
     if (!isFinite(q)) throw InputError(sh.loc, "mesh: vertex position is not finite");
   mesh->reverseOrientation = sh.reverseOrientation;
+  // pbrt-v4 negates a mesh's vertex normals under ReverseOrientation (TriangleMesh's
+  // constructor): the geometric normal follows the shading normals' side (triangle_mesh.h), so
+  // without this the flip would be lost on every mesh with normals — a glass windshield (PLY
+  // with normals, under ReverseOrientation) then refracts inside-out and turns into a mirror by
+  // total internal reflection, and an emitter emits from its other side.
+  if (sh.reverseOrientation)
+    for (Normal3f& n : mesh->n) n = -n;
   return mesh;
 }
 
