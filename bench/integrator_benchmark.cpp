@@ -46,11 +46,16 @@ void runBidirectionalComparison(const std::string& name, const std::string& scen
   // The scene's own maxdepth, so both integrators sample the same transport.
   int maxDepth = 5;
   if (const Param* p = desc.integrator.params.peek("maxdepth")) maxDepth = int(p->numbers.at(0));
+  IntegratorRun path = render(desc, options, "path", maxDepth);
   IntegratorRun bdpt = render(desc, options, "bdpt", maxDepth);
   IntegratorRun vcm = render(desc, options, "vcm", maxDepth);
-  std::printf("\n%s, maxdepth %d, %d spp, bidirectional integrators (same run):\n", name.c_str(),
-              maxDepth, options.spp);
-  std::printf("  bdpt  %8.1fk samples/s\n", bdpt.samplesPerSecond() * 1e-3);
+  std::printf("\n%s at %dx%d, maxdepth %d, %d spp, bidirectional integrators (same run):\n",
+              name.c_str(), options.resolution.x, options.resolution.y, maxDepth, options.spp);
+  std::printf("  path  %8.1fk samples/s\n", path.samplesPerSecond() * 1e-3);
+  std::printf("  bdpt  %8.1fk samples/s: a bdpt sample costs %.2fx a path sample (issue 12: <= 2.5x "
+              "at 1024x1024)\n",
+              bdpt.samplesPerSecond() * 1e-3,
+              bdpt.samplesPerSecond() > 0 ? path.samplesPerSecond() / bdpt.samplesPerSecond() : 0);
   double merges = vcm.figure("merges");
   std::printf(
       "  vcm   %8.1fk samples/s, %.2f M merges/s (%.2f per camera vertex), light pass %.2f s, "
