@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "scene/mesh_repair.h"
 
 namespace pathlab {
 
@@ -36,6 +37,25 @@ TriangleMesh tessellateBilinearMesh(const BilinearPatchMesh& m) {
   for (int i = 0; i < m.patchCount(); ++i) {
     const int* v = &m.indices[4 * i];
     const Point3f &p00 = m.p[v[0]], &p10 = m.p[v[1]], &p01 = m.p[v[2]], &p11 = m.p[v[3]];
+    // cross(dp/du, dp/dv) at (u, v), evaluated slightly inside so degenerate corners (a patch
+    // with two coincident corners) still get the limit direction; unit or zero, not yet flipped.
+    auto patchNormal = [&](float pu, float pv) {
+      float su = clamp(pu, 1e-3f, 1 - 1e-3f), sv = clamp(pv, 1e-3f, 1 - 1e-3f);
+      Vec3f dpdu = (p10 * (1 - sv) + p11 * sv) - (p00 * (1 - sv) + p01 * sv);
+      Vec3f dpdv = (p01 * (1 - su) + p11 * su) - (p00 * (1 - su) + p10 * su);
+      Vec3f nn = cross(dpdu, dpdv);
+      float l = length(nn);
+      return l > 0 ? nn * (1 / l) : Vec3f(0, 0, 0);
+    };
+    // Corner normals and uvs repaired by repairMesh (scene/mesh_repair.h): an invalid normal is
+    // the patch's own normal at that corner, in the convention of "N" (not flipped); an invalid
+    // uv gives the whole patch the default parametric (u, v).
+    Normal3f cn[4];
+    if (!m.n.empty())
+      for (int c = 0; c < 4; ++c)
+        cn[c] = isInvalidNormal(m.n[v[c]]) ? patchNormal(float(c & 1), float(c >> 1)) : m.n[v[c]];
+    bool patchUV = !m.uv.empty();
+    for (int c = 0; c < 4 && patchUV; ++c) patchUV = !isInvalidUV(m.uv[v[c]]);
     int n = res[i];
     int base = int(out.p.size());
     for (int j = 0; j <= n; ++j) {
@@ -43,23 +63,15 @@ TriangleMesh tessellateBilinearMesh(const BilinearPatchMesh& m) {
       for (int k = 0; k <= n; ++k) {
         float pu = float(k) / n;
         out.p.push_back(bilinearPoint(p00, p10, p01, p11, pu, pv));
-        if (!m.uv.empty())
+        if (patchUV)
           out.uv.push_back(bilinearPoint(m.uv[v[0]], m.uv[v[1]], m.uv[v[2]], m.uv[v[3]], pu, pv));
         else
           out.uv.push_back({pu, pv});
         if (!normals) continue;
-        if (!m.n.empty()) {
-          out.n.push_back(bilinearPoint(m.n[v[0]], m.n[v[1]], m.n[v[2]], m.n[v[3]], pu, pv));
-        } else {
-          // cross(dp/du, dp/dv), evaluated slightly inside so degenerate corners (a patch with
-          // two coincident corners) still get the limit direction.
-          float su = clamp(pu, 1e-3f, 1 - 1e-3f), sv = clamp(pv, 1e-3f, 1 - 1e-3f);
-          Vec3f dpdu = (p10 * (1 - sv) + p11 * sv) - (p00 * (1 - sv) + p01 * sv);
-          Vec3f dpdv = (p01 * (1 - su) + p11 * su) - (p00 * (1 - su) + p10 * su);
-          Vec3f nn = cross(dpdu, dpdv);
-          float l = length(nn);
-          out.n.push_back(l > 0 ? nn * (flip / l) : Vec3f(0, 0, 0));
-        }
+        if (!m.n.empty())
+          out.n.push_back(bilinearPoint(cn[0], cn[1], cn[2], cn[3], pu, pv));
+        else
+          out.n.push_back(patchNormal(pu, pv) * flip);
       }
     }
     auto at = [&](int j, int k) { return base + j * (n + 1) + k; };
@@ -95,12 +107,6 @@ BilinearPatchMesh bilinearMeshFromParams(const ParamSet& params, const SourceLoc
   if (m.indices.size() % 4 != 0)
     throw InputError(loc, "bilinearmesh: number of indices (" + std::to_string(m.indices.size()) +
                               ") is not a multiple of 4");
-  for (size_t i = 0; i < m.indices.size(); ++i)
-    if (m.indices[i] < 0 || size_t(m.indices[i]) >= m.p.size())
-      throw InputError(loc, "bilinearmesh: vertex index " + std::to_string(m.indices[i]) +
-                                " is out of range (" + std::to_string(m.p.size()) + " vertices)");
-  for (const auto& q : m.p)
-    if (!isFinite(q)) throw InputError(loc, "bilinearmesh: vertex position is not finite");
   if (!m.n.empty() && m.n.size() != m.p.size()) {
     warning(loc, "bilinearmesh: number of normals differs from number of vertices; ignored");
     m.n.clear();
@@ -109,6 +115,7 @@ BilinearPatchMesh bilinearMeshFromParams(const ParamSet& params, const SourceLoc
     warning(loc, "bilinearmesh: number of uvs differs from number of vertices; ignored");
     m.uv.clear();
   }
+  warnMeshRepairs(loc, "bilinearmesh: ", repairMesh(m.p, m.n, m.uv, m.indices, 4));
   return m;
 }
 

@@ -25,8 +25,8 @@ namespace pathlab {
 
 struct BilinearPatchMesh {
   std::vector<Point3f> p;
-  std::vector<Normal3f> n;   // per vertex, or empty
-  std::vector<Point2f> uv;   // per vertex, or empty
+  std::vector<Normal3f> n;   // per vertex, or empty; (0, 0, 0) marks an invalid one
+  std::vector<Point2f> uv;   // per vertex, or empty; NaN marks an invalid one
   std::vector<int> indices;  // 4 per patch: p00 p10 p01 p11
   bool reverseOrientation = false;
 
@@ -46,10 +46,13 @@ inline T bilinearPoint(const T& p00, const T& p10, const T& p01, const T& p11, f
 }
 
 // All patches as one triangle mesh in the same space (object space before the caller transforms
-// it).
+// it). A corner whose normal is marked invalid (scene/mesh_repair.h) takes the patch's own normal
+// there; a patch with a corner whose uv is marked invalid takes the default parametric (u, v).
 TriangleMesh tessellateBilinearMesh(const BilinearPatchMesh& mesh);
 
-// Reads "P", "indices", "N", "uv" of a pbrt-v4 bilinearmesh, validated (InputError at `loc`).
+// Reads "P", "indices", "N", "uv" of a pbrt-v4 bilinearmesh, validated (InputError at `loc` for
+// missing or miscounted arrays) and repaired by repairMesh with one warning at `loc` (patches
+// with out-of-range indices, non-finite positions or no area dropped; possibly all of them).
 BilinearPatchMesh bilinearMeshFromParams(const ParamSet& params, const SourceLoc& loc);
 
 }  // namespace pathlab

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/shape_transform.h"
+#include "scene/mesh_repair.h"
 #include "sampling/warp.h"
 
 namespace pathlab {
@@ -21,7 +22,11 @@ inline void orientedNormals(const TriangleMesh& mesh, const int* v, float b0, fl
   if (mesh.reverseOrientation != mesh.transformSwapsHandedness) ng = -ng;
   *n = *ns = ng;
   if (!mesh.n.empty()) {
-    Normal3f s = mesh.n[v[0]] * b0 + mesh.n[v[1]] * b1 + mesh.n[v[2]] * b2;
+    // A vertex normal marked invalid (scene/mesh_repair.h) is the face's oriented normal.
+    auto vn = [&](int i) -> const Normal3f& {
+      return isInvalidNormal(mesh.n[v[i]]) ? ng : mesh.n[v[i]];
+    };
+    Normal3f s = vn(0) * b0 + vn(1) * b1 + vn(2) * b2;
     float s2 = lengthSquared(s);
     if (s2 > 0) {
       *ns = s / std::sqrt(s2);
@@ -30,9 +35,15 @@ inline void orientedNormals(const TriangleMesh& mesh, const int* v, float b0, fl
   }
 }
 
+// Whether face v has uvs: a face with a uv marked invalid (scene/mesh_repair.h) has the default.
+inline bool faceHasUV(const TriangleMesh& mesh, const int* v) {
+  return !mesh.uv.empty() && !isInvalidUV(mesh.uv[v[0]]) && !isInvalidUV(mesh.uv[v[1]]) &&
+         !isInvalidUV(mesh.uv[v[2]]);
+}
+
 inline Point2f interpolatedUV(const TriangleMesh& mesh, const int* v, float b0, float b1,
                               float b2) {
-  if (mesh.uv.empty()) return {b1 + b2, b2};  // default (0,0), (1,0), (1,1)
+  if (!faceHasUV(mesh, v)) return {b1 + b2, b2};  // default (0,0), (1,0), (1,1)
   return mesh.uv[v[0]] * b0 + mesh.uv[v[1]] * b1 + mesh.uv[v[2]] * b2;
 }
 
@@ -208,7 +219,7 @@ void triangleInteraction(const TriangleMesh& mesh, int tri, float b1, float b2,
   orientedNormals(mesh, v, b0, b1, b2, &si->n, &si->ns);
   si->uv = interpolatedUV(mesh, v, b0, b1, b2);
   si->dpdu = p1 - p0;
-  if (!mesh.uv.empty()) {
+  if (faceHasUV(mesh, v)) {
     // Solve dp02 = duv02.x dpdu + duv02.y dpdv, dp12 likewise, for dpdu (pbrt-v4 §6.5.3).
     Point2f duv02 = mesh.uv[v[0]] - mesh.uv[v[2]], duv12 = mesh.uv[v[1]] - mesh.uv[v[2]];
     float det = duv02.x * duv12.y - duv02.y * duv12.x;

@@ -59,7 +59,9 @@ class Triangle final : public Shape {
 // interpolated shading normal if the mesh has normals, else flipped if reverseOrientation XOR
 // transformSwapsHandedness; ns is the interpolated normal (n itself without mesh normals).
 // dpdu follows pbrt-v4 from the uv parameterization (default uv (0,0), (1,0), (1,1), for which
-// dpdu = p1 - p0). Leaves t, material and areaLight to the caller.
+// dpdu = p1 - p0). Invalid attributes (scene/mesh_repair.h): a vertex normal (0, 0, 0) is taken
+// as the oriented face normal, a face with a NaN uv has the default uv. Leaves t, material and
+// areaLight to the caller.
 void triangleInteraction(const TriangleMesh& mesh, int tri, float b1, float b2,
                          const Vec3f& rayDir, SurfaceInteraction* si);
 

@@ -20,6 +20,7 @@
 #include "lights/light_factory.h"
 #include "materials/material_factory.h"
 #include "sampling/sampler_factory.h"
+#include "scene/mesh_repair.h"
 #include "scene/ply_reader.h"
 #include "textures/texture_factory.h"
 
@@ -27,8 +28,10 @@ namespace pathlab {
 
 namespace {
 
-// Builds the mesh of a "trianglemesh" or "plymesh" shape in object space, validated. With
-// `lenient`, a plymesh whose file does not exist is warned about and nullptr returned (skip it).
+// Builds the mesh of a "trianglemesh" or "plymesh" shape in object space, validated and repaired
+// (scene/mesh_repair.h: one warning per shape; a mesh left without faces is returned empty, so
+// the shape is skipped). With `lenient`, a plymesh whose file does not exist is warned about and
+// nullptr returned (skip it).
 std::shared_ptr<TriangleMesh> meshFromShape(const ShapeEntity& sh, bool lenient) {
   auto mesh = std::make_shared<TriangleMesh>();
   if (sh.name == "trianglemesh") {
@@ -67,6 +70,7 @@ std::shared_ptr<TriangleMesh> meshFromShape(const ShapeEntity& sh, bool lenient)
     mesh->n = std::move(ply.n);
     mesh->uv = std::move(ply.uv);
     mesh->indices = std::move(ply.indices);
+    warnMeshRepairs(sh.loc, "plymesh: " + path + ": ", ply.repairs);
     if (sh.params.has("displacement") || sh.params.has("edgelength"))
       warning(sh.loc, "plymesh displacement is not supported; ignored");
     sh.params.getFloat("edgelength", 1);
@@ -75,13 +79,6 @@ std::shared_ptr<TriangleMesh> meshFromShape(const ShapeEntity& sh, bool lenient)
   if (mesh->indices.size() % 3 != 0)
     throw InputError(sh.loc, "mesh: number of indices (" + std::to_string(mesh->indices.size()) +
                                  ") is not a multiple of 3");
-  for (size_t i = 0; i < mesh->indices.size(); ++i) {
-    int v = mesh->indices[i];
-    if (v < 0 || size_t(v) >= mesh->p.size())
-      throw InputError(sh.loc, "mesh: vertex index " + std::to_string(v) + " at position " +
-                                   std::to_string(i) + " is out of range (" +
-                                   std::to_string(mesh->p.size()) + " vertices)");
-  }
   if (!mesh->n.empty() && mesh->n.size() != mesh->p.size()) {
     warning(sh.loc, "mesh: number of normals differs from number of vertices; normals ignored");
     mesh->n.clear();
@@ -90,8 +87,9 @@ std::shared_ptr<TriangleMesh> meshFromShape(const ShapeEntity& sh, bool lenient)
     warning(sh.loc, "mesh: number of uvs differs from number of vertices; uvs ignored");
     mesh->uv.clear();
   }
-  for (const auto& q : mesh->p)
-    if (!isFinite(q)) throw InputError(sh.loc, "mesh: vertex position is not finite");
+  if (sh.name == "trianglemesh")  // the PLY reader has repaired its mesh already
+    warnMeshRepairs(sh.loc, "trianglemesh: ",
+                    repairMesh(mesh->p, mesh->n, mesh->uv, mesh->indices, 3));
   mesh->reverseOrientation = sh.reverseOrientation;
   // pbrt-v4 negates a mesh's vertex normals under ReverseOrientation (TriangleMesh's
   // constructor): the geometric normal follows the shading normals' side (triangle_mesh.h), so

@@ -107,6 +107,23 @@ class BodyReader {
     return uint64_t(c);
   }
 
+  // Binary only: `count` values of type t (Int32 or UInt32), widened, without read()'s dispatch
+  // per value: the triangle lists that make up most of a big mesh.
+  void readInt32s(PlyType t, int count, int64_t* out) {
+    size_t bytes = 4 * size_t(count);
+    if (remaining() < bytes) truncated();
+    bool swap =
+        (format_ == PlyFormat::BinaryLittleEndian) != (std::endian::native == std::endian::little);
+    for (int i = 0; i < count; ++i) {
+      uint32_t u;
+      std::memcpy(&u, p_ + 4 * i, 4);
+      if (swap) u = __builtin_bswap32(u);
+      out[i] = t == PlyType::Int32 ? int64_t(int32_t(u)) : int64_t(u);
+    }
+    p_ += bytes;
+  }
+  bool binary() const { return format_ != PlyFormat::Ascii; }
+
   [[noreturn]] void fail(const std::string& message) const {
     std::string where = element_ ? *element_ + " " + std::to_string(index_) + ": " : "";
     throw InputError(SourceLoc{name_}, where + message);
@@ -272,7 +289,8 @@ PlyMesh parsePly(std::string_view data, const std::string& name) {
     throw InputError(SourceLoc{name}, "too many vertices for 32-bit indices");
 
   PlyMesh mesh;
-  bool warnedPolygon = false, warnedDegenerate = false;
+  bool warnedPolygon = false;
+  int64_t shortFaces = 0;  // fewer than 3 vertices: skipped, counted as degenerate
   std::vector<int> face;
   for (const PlyElement& e : h.elements) {
     if (e.props.empty()) continue;  // nothing stored, nothing to read
@@ -313,19 +331,23 @@ PlyMesh parsePly(std::string_view data, const std::string& name) {
           for (uint64_t j = 0; j < n; ++j) in.read(p.type);
           continue;
         }
+        // Out-of-range indices become -1, and repairMesh drops the triangles using them.
+        if (n == 3 && in.binary() && (p.type == PlyType::Int32 || p.type == PlyType::UInt32)) {
+          int64_t t[3];
+          in.readInt32s(p.type, 3, t);
+          for (int64_t idx : t)
+            mesh.indices.push_back(idx >= 0 && idx < int64_t(vertexCount) ? int(idx) : -1);
+          continue;
+        }
         face.clear();
         for (uint64_t j = 0; j < n; ++j) {
           double idx = in.read(p.type);
-          if (!(idx >= 0 && idx < double(vertexCount)) || idx != std::floor(idx))
-            in.fail("vertex index " + formatIndex(idx) + " out of range (the file has " +
-                    std::to_string(vertexCount) + " vertices)");
-          face.push_back(int(idx));
+          if (idx != std::floor(idx))  // NaN too
+            in.fail("vertex index " + formatIndex(idx) + " is not an integer");
+          face.push_back(idx >= 0 && idx < double(vertexCount) ? int(idx) : -1);
         }
         if (face.size() < 3) {
-          if (!warnedDegenerate)
-            warning(SourceLoc{name}, "face " + std::to_string(k) + " has fewer than 3 vertices; "
-                                     "such faces are skipped");
-          warnedDegenerate = true;
+          ++shortFaces;
           continue;
         }
         if (face.size() > 4 && !warnedPolygon) {
@@ -341,9 +363,7 @@ PlyMesh parsePly(std::string_view data, const std::string& name) {
           mesh.indices.push_back(face[j + 1]);
         }
       }
-      if (isVertex) {
-        for (int c = 0; c < 8; ++c)
-          if (!std::isfinite(v[c])) in.fail("non-finite vertex position, normal or uv");
+      if (isVertex) {  // non-finite values are repairMesh's business
         mesh.p[k] = {v[0], v[1], v[2]};
         if (hasNormals) mesh.n[k] = {v[3], v[4], v[5]};
         if (hasUV) mesh.uv[k] = {v[6], v[7]};
@@ -351,6 +371,8 @@ PlyMesh parsePly(std::string_view data, const std::string& name) {
     }
     in.setContext(nullptr, 0);
   }
+  mesh.repairs = repairMesh(mesh.p, mesh.n, mesh.uv, mesh.indices, 3);
+  mesh.repairs.degenerateFaces += shortFaces;
   return mesh;
 }
 

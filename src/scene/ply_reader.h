@@ -6,8 +6,11 @@
 // (lists too) and other elements are skipped. Faces come from the list "vertex_indices" (or
 // "vertex_index"): triangles as they are, quads split into two triangles, larger polygons fan-
 // triangulated with a warning. Malformed files (bad header, truncation, an element count the file
-// cannot hold, a vertex index out of range, non-finite positions) throw InputError naming the file
-// and, where there is one, the element.
+// cannot hold, a vertex index that is not an integer) throw InputError naming the file and, where
+// there is one, the element. Bad data in a well-formed file is repaired by repairMesh
+// (scene/mesh_repair.h: non-finite or zero normals and non-finite uvs marked, faces with
+// non-finite positions, out-of-range indices or no area dropped, faces of fewer than 3 vertices
+// counted as degenerate) and counted in PlyMesh::repairs for the caller to report once.
 //
 // The whole file is mapped into memory and decoded in one pass without streams.
 #pragma once
@@ -17,14 +20,16 @@
 #include <vector>
 
 #include "core/vecmath.h"
+#include "scene/mesh_repair.h"
 
 namespace pathlab {
 
 struct PlyMesh {
   std::vector<Point3f> p;
-  std::vector<Normal3f> n;   // empty if the file has no normals
-  std::vector<Point2f> uv;   // empty if the file has no texture coordinates
-  std::vector<int> indices;  // triangles, 3 per triangle
+  std::vector<Normal3f> n;   // empty if the file has no normals; (0, 0, 0) marks an invalid one
+  std::vector<Point2f> uv;   // empty if the file has no texture coordinates; NaN marks invalid
+  std::vector<int> indices;  // triangles, 3 per triangle, each index in range
+  MeshRepairCounts repairs;  // what repairMesh changed (not yet reported)
 };
 
 PlyMesh readPly(const std::string& path);

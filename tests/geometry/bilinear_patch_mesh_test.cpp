@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include "geometry/embree_scene.h"
 #include "geometry/triangle.h"
@@ -111,6 +114,78 @@ TEST(BilinearPatchMesh, NonPlanarPatchStaysWithinTheErrorBound) {
 TEST(BilinearPatchMesh, ParamsValidation) {
   ParamSet ps;
   EXPECT_THROW(bilinearMeshFromParams(ps, SourceLoc{}), InputError);
+}
+
+Param numbers(const std::string& type, const std::string& name, std::vector<double> values) {
+  Param p;
+  p.type = type;
+  p.name = name;
+  p.numbers = std::move(values);
+  return p;
+}
+
+std::vector<std::string> warningsOf(const std::function<void()>& f) {
+  std::vector<std::string> got;
+  setWarningSink([&](const std::string& w) { got.push_back(w); });
+  f();
+  setWarningSink(nullptr);
+  return got;
+}
+
+// The rules of scene/mesh_repair.h on "bilinearmesh" parameters (issue 14), which used to refuse
+// out-of-range indices and non-finite positions. The tokenizer refuses NaN in a scene file, so
+// the NaN values here come from the parameter list built in code (as a converter might).
+TEST(BilinearPatchMesh, ParamsAreRepairedWithOneWarning) {
+  const double nan = std::nan("");
+  ParamSet ps;
+  ps.add(numbers("point3", "P", {0, 0, 0,  1, 0, 0,  0, 1, 0,  1, 1, 0,  2, 0, 0,  3, 0, 0,
+                                 nan, 0, 0}));
+  ps.add(numbers("integer", "indices", {0, 1, 2, 3,  0, 1, 4, 5,  0, 1, 2, 7,  0, 6, 2, 3}));
+  ps.add(numbers("normal", "N", {nan, 0, 1,  0, 0, 1,  0, 0, 0,  0, 0, 1,  0, 0, 1,  0, 0, 1,
+                                 0, 0, 1}));
+  ps.add(numbers("point2", "uv", {0, 0,  1, 0,  0, 1,  nan, 1,  0, 0,  0, 0,  0, 0}));
+  BilinearPatchMesh m;
+  std::vector<std::string> w =
+      warningsOf([&] { m = bilinearMeshFromParams(ps, SourceLoc{"s.pbrt", 3, 1}); });
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "s.pbrt:3:1: warning: bilinearmesh: 1 vertex with a non-finite normal and 1 "
+                  "with a zero-length normal (they use their patches' geometric normal), 1 "
+                  "vertex with a non-finite uv (patches using it take the default uv "
+                  "parameterization), 1 vertex with a non-finite position (1 patch using it "
+                  "dropped), 1 patch with out-of-range vertex indices dropped, 1 degenerate "
+                  "patch dropped");
+  EXPECT_EQ(m.indices, (std::vector<int>{0, 1, 2, 3}));
+  for (const Point3f& q : m.p) EXPECT_TRUE(isFinite(q));
+
+  // Everything dropped: a warning, and an empty mesh (the shape is skipped), not an error.
+  ParamSet bad;
+  bad.add(numbers("point3", "P", {0, 0, 0,  1, 0, 0,  2, 0, 0,  3, 0, 0}));
+  w = warningsOf([&] { m = bilinearMeshFromParams(bad, SourceLoc{"s.pbrt", 4, 1}); });
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "s.pbrt:4:1: warning: bilinearmesh: 1 degenerate patch dropped; no patches are "
+                  "left: the shape is skipped");
+  EXPECT_EQ(m.patchCount(), 0);
+  EXPECT_EQ(tessellateBilinearMesh(m).triangleCount(), 0);
+}
+
+TEST(BilinearPatchMesh, InvalidCornerNormalsAndUVsTakeThePatchsOwn) {
+  BilinearPatchMesh patch = onePatch({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0});
+  const Normal3f tilted = normalize(Vec3f(0.3f, 0, 1));
+  patch.n = {{0, 0, 0}, tilted, tilted, tilted};  // corner p00 marked invalid
+  const float nan = std::nanf("");
+  patch.uv = {{0.5f, 0.5f}, {nan, nan}, {0.5f, 0.5f}, {0.5f, 0.5f}};
+  TriangleMesh m = tessellateBilinearMesh(patch);
+  ASSERT_EQ(m.n.size(), 4u);
+  EXPECT_EQ(m.n[0], Normal3f(0, 0, 1));  // the patch's own normal at p00
+  EXPECT_EQ(m.n[1], tilted);
+  // An invalid uv at one corner: the whole patch has the parametric (u, v).
+  EXPECT_EQ(m.uv[0], Point2f(0, 0));
+  EXPECT_EQ(m.uv[1], Point2f(1, 0));
+  EXPECT_EQ(m.uv[3], Point2f(1, 1));
+  SurfaceInteraction si;
+  triangleInteraction(m, 0, 0, 0, {0, 0, -1}, &si);  // at p00: shading normal = geometric
+  EXPECT_EQ(si.ns, si.n);
+  EXPECT_EQ(si.n, Normal3f(0, 0, 1));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // `make test-asan` also for memory errors and UB), not only in `make fuzz`.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -65,6 +66,12 @@ TEST(FuzzCorpus, PlyInputsGiveValidMeshesOrInputError) {
       for (int i : m.indices) ASSERT_TRUE(i >= 0 && size_t(i) < m.p.size()) << i;
       EXPECT_TRUE(m.n.empty() || m.n.size() == m.p.size());
       EXPECT_TRUE(m.uv.empty() || m.uv.size() == m.p.size());
+      // Repaired (scene/mesh_repair.h): finite, with (0, 0, 0) and NaN uvs as invalid markers.
+      for (const Point3f& q : m.p) EXPECT_TRUE(isFinite(q));
+      for (const Normal3f& n : m.n) EXPECT_TRUE(isFinite(n));
+      for (const Point2f& t : m.uv)
+        EXPECT_TRUE(isInvalidUV(t) || (std::isfinite(t.x) && std::isfinite(t.y)));
+      EXPECT_EQ(m.repairs.facesKept, int64_t(m.indices.size() / 3));
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("input.ply", 0), 0u) << e.what();
     }

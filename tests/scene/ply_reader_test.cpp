@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -114,21 +115,91 @@ TEST_P(PlyEncodings, TruncatedBodyIsAnError) {
   }
 }
 
-TEST_P(PlyEncodings, IndexOutOfRangeNamesTheFace) {
+// Out-of-range indices used to refuse the file; now the triangles using them are dropped
+// (scene/mesh_repair.h), per triangle: of a quad split in two, only the half with the bad index.
+TEST_P(PlyEncodings, OutOfRangeIndicesDropTheTrianglesUsingThem) {
+  PlyWriter w(GetParam());
+  for (int i = 0; i < 4; ++i) w.put(float(i & 1)).put(float(i >> 1)).put(0.f).endl();
+  w.put(uint8_t(3)).put(int32_t(0)).put(int32_t(1)).put(int32_t(2)).endl();
+  w.put(uint8_t(3)).put(int32_t(0)).put(int32_t(4)).put(int32_t(2)).endl();
+  w.put(uint8_t(3)).put(int32_t(0)).put(int32_t(-1)).put(int32_t(2)).endl();
+  w.put(uint8_t(4)).put(int32_t(0)).put(int32_t(1)).put(int32_t(3)).put(int32_t(7)).endl();
+  std::string f = w.file("element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                         "element face 4\nproperty list uchar int vertex_index\n");
+  PlyMesh m = parsePly(f, "m.ply");
+  EXPECT_EQ(m.indices, (std::vector<int>{0, 1, 2, 0, 1, 3}));
+  EXPECT_EQ(m.repairs.facesOutOfRange, 3);
+  EXPECT_EQ(m.repairs.facesKept, 2);
+}
+
+// Real exported meshes carry NaN normals and uvs (issue 14): the file is read, the attributes
+// are marked invalid, faces with non-finite positions or no area are dropped, and the counts
+// are returned for the one warning the scene builder prints.
+TEST_P(PlyEncodings, NonFiniteAttributesAndDegenerateFacesAreRepaired) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = Infinity;
+  PlyWriter w(GetParam());
+  // x y z nx ny nz u v; vertex 4 collinear with 0 and 1, vertex 5 has a NaN position.
+  const float v[6][8] = {{0, 0, 0, 0, 0, 1, 0, 0},     {1, 0, 0, nan, nan, nan, 1, 0},
+                         {1, 1, 0, 0, 0, 0, 1, 1},     {0, 1, 0, 0, 0, 1, nan, 1},
+                         {2, 0, 0, 0, inf, 1, 0, -inf}, {nan, 0, 0, 0, 0, 1, 0, 0}};
+  for (const auto& r : v) {
+    for (float x : r) w.put(x);
+    w.endl();
+  }
+  auto face = [&](std::initializer_list<int32_t> idx) {
+    w.put(uint8_t(idx.size()));
+    for (int32_t i : idx) w.put(i);
+    w.endl();
+  };
+  face({0, 1, 2});     // kept
+  face({0, 2, 3});     // kept
+  face({0, 1, 4});     // collinear: degenerate
+  face({1, 1, 2});     // repeated vertex: degenerate
+  face({0, 5, 2});     // non-finite position
+  face({0, 2, 5, 3});  // quad: (0 2 5) dropped, (0 5 3) dropped
+  face({0, 1});        // fewer than 3 vertices: degenerate
+  face({});
+  std::string f = w.file(
+      "element vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+      "property float nx\nproperty float ny\nproperty float nz\nproperty float u\nproperty float v\n"
+      "element face 8\nproperty list uchar int vertex_indices\n");
+  setWarningsQuiet(true);
+  int before = warningCount();
+  PlyMesh m = parsePly(f, "m.ply");
+  EXPECT_EQ(warningCount(), before) << "the reader itself warns of nothing here";
+  setWarningsQuiet(false);
+  EXPECT_EQ(m.indices, (std::vector<int>{0, 1, 2, 0, 2, 3}));
+  const MeshRepairCounts& c = m.repairs;
+  EXPECT_EQ(c.nonFiniteNormals, 2);  // vertices 1 and 4
+  EXPECT_EQ(c.zeroNormals, 1);       // vertex 2
+  EXPECT_EQ(c.nonFiniteUVs, 2);      // vertices 3 and 4
+  EXPECT_EQ(c.nonFinitePositions, 1);
+  EXPECT_EQ(c.facesWithNonFinitePositions, 3);
+  EXPECT_EQ(c.degenerateFaces, 4);
+  EXPECT_EQ(c.facesOutOfRange, 0);
+  EXPECT_EQ(c.facesKept, 2);
+  EXPECT_TRUE(isInvalidNormal(m.n[1]) && isInvalidNormal(m.n[2]) && isInvalidNormal(m.n[4]));
+  EXPECT_EQ(m.n[0], Normal3f(0, 0, 1));
+  EXPECT_TRUE(isInvalidUV(m.uv[3]) && isInvalidUV(m.uv[4]) && !isInvalidUV(m.uv[2]));
+  EXPECT_EQ(m.p[5], m.p[0]);
+  EXPECT_EQ(meshRepairMessage(c),
+            "2 vertices with non-finite normals and 1 with a zero-length normal (they use their "
+            "faces' geometric normal), 2 vertices with non-finite uvs (faces using them take the "
+            "default uv parameterization), 1 vertex with a non-finite position (3 faces using it "
+            "dropped), 4 degenerate faces dropped");
+}
+
+TEST_P(PlyEncodings, AFileWhoseFacesAreAllDroppedStillParses) {
   PlyWriter w(GetParam());
   for (int i = 0; i < 3; ++i) w.put(float(i)).put(0.f).put(0.f).endl();
   w.put(uint8_t(3)).put(int32_t(0)).put(int32_t(1)).put(int32_t(2)).endl();
-  w.put(uint8_t(3)).put(int32_t(0)).put(int32_t(3)).put(int32_t(2)).endl();
   std::string f = w.file("element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                         "element face 2\nproperty list uchar int vertex_index\n");
-  EXPECT_EQ(errorOf(f), "m.ply: face 1: vertex index 3 out of range (the file has 3 vertices)");
-
-  PlyWriter neg(GetParam());
-  for (int i = 0; i < 3; ++i) neg.put(float(i)).put(0.f).put(0.f).endl();
-  neg.put(uint8_t(3)).put(int32_t(0)).put(int32_t(-1)).put(int32_t(2)).endl();
-  std::string g = neg.file("element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                           "element face 1\nproperty list uchar int vertex_indices\n");
-  EXPECT_EQ(errorOf(g), "m.ply: face 0: vertex index -1 out of range (the file has 3 vertices)");
+                         "element face 1\nproperty list uchar int vertex_indices\n");
+  PlyMesh m = parsePly(f, "m.ply");
+  EXPECT_TRUE(m.indices.empty());
+  EXPECT_TRUE(m.repairs.nothingLeft());
+  EXPECT_EQ(meshRepairMessage(m.repairs),
+            "1 degenerate face dropped; no faces are left: the shape is skipped");
 }
 
 TEST_P(PlyEncodings, PolygonsAreFanTriangulatedWithAWarning) {
@@ -191,10 +262,15 @@ TEST(PlyReader, MalformedHeaders) {
                     "property float z\nend_header\n1 2 3x\n")
                 .find("malformed number"),
             std::string::npos);
-  EXPECT_NE(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                    "property float z\nend_header\n1 nan 3\n")
-                .find("non-finite"),
-            std::string::npos);
+  // A non-finite position is data to repair, not a broken file (issue 14); an index that is no
+  // integer is.
+  EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                    "property float z\nend_header\n1 nan 3\n"),
+            "");
+  EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uchar float vertex_indices\n"
+                    "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n"),
+            "m.ply: face 0: vertex index 1.5 is not an integer");
 }
 
 TEST(PlyReader, CrLfHeaderAndTextureNames) {
@@ -265,7 +341,10 @@ TEST(PlyReader, AMillionBinaryTrianglesInWellUnderASecond) {
   PlyMesh m = readPly(path);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(m.p.size(), size_t(nv));
-  EXPECT_EQ(m.indices.size(), size_t(3 * nf));
+  // Random indices repeat a vertex in a few triangles (and may make one collinear): dropped.
+  EXPECT_EQ(m.repairs.facesDropped(), m.repairs.degenerateFaces);
+  EXPECT_LT(m.repairs.degenerateFaces, 100);
+  EXPECT_EQ(m.indices.size(), size_t(3 * (nf - m.repairs.degenerateFaces)));
   EXPECT_LT(seconds, 1.0) << "reading 1M triangles took " << seconds << " s";
   std::printf("[   INFO   ] readPly: %d triangles, %d vertices in %.3f s\n", nf, nv, seconds);
 }

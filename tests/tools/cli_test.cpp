@@ -44,8 +44,10 @@ TEST_F(CliTest, BrokenScenesGiveOneLocatedErrorAndExit1) {
       {"wrong_type", good + "Shape \"sphere\" \"float radius\" \"big\"\n"},
       {"nan_transform", good + "Translate 0 nan 0\nShape \"sphere\"\n"},
       {"singular_transform", good + "Scale 0 1 1\nShape \"sphere\"\n"},
-      {"out_of_range_indices",
-       good + "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"integer indices\" [0 1 7]\n"},
+      // Out-of-range indices are repaired now (RepairableMeshesRenderWithOneWarning); an index
+      // count that is no multiple of 3 is still a broken mesh.
+      {"index_count",
+       good + "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"integer indices\" [0 1]\n"},
       {"missing_ply", good + "Shape \"plymesh\" \"string filename\" \"nope.ply\"\n"},
       {"garbage", std::string("WorldBegin\n\x01\x02\xff\xfe garbage \x00 bytes\n", 32)},
       {"unterminated_string", good + "Shape \"sphere\n"},
@@ -71,6 +73,27 @@ TEST_F(CliTest, BrokenScenesGiveOneLocatedErrorAndExit1) {
     EXPECT_TRUE(std::regex_match(errorLine, located)) << c.name << ": " << errorLine;
     EXPECT_FALSE(fs::exists(out)) << c.name;
   }
+}
+
+// Mesh data that used to refuse the scene (an out-of-range index here) is repaired with one
+// warning at the Shape, and the scene renders (scene/mesh_repair.h).
+TEST_F(CliTest, RepairableMeshesRenderWithOneWarning) {
+  std::string scene = write("repair.pbrt", std::string(kGood) +
+                                               "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0]"
+                                               " \"integer indices\" [0 1 2 0 1 7]\n");
+  std::string out = (dir_ / "repair.exr").string();
+  RunResult r = run("render " + scene + " -o " + out + " --spp 1");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find(scene + ":9:1: warning: trianglemesh: 1 face with out-of-range vertex "
+                               "indices dropped\n"),
+            std::string::npos)
+      << r.err;
+  int warnings = 0;
+  for (size_t at = r.err.find(": warning: "); at != std::string::npos;
+       at = r.err.find(": warning: ", at + 1))
+    ++warnings;
+  EXPECT_EQ(warnings, 1) << r.err;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 TEST_F(CliTest, BadCommandLineValuesExit1) {
