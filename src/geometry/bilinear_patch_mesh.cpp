@@ -68,8 +68,8 @@ TriangleMesh tessellateBilinearMesh(const BilinearPatchMesh& m) {
         else
           out.uv.push_back({pu, pv});
         if (!normals) continue;
-        if (!m.n.empty())
-          out.n.push_back(bilinearPoint(cn[0], cn[1], cn[2], cn[3], pu, pv));
+        if (!m.n.empty())  // "N" too is negated under ReverseOrientation, as in pbrt-v4
+          out.n.push_back(bilinearPoint(cn[0], cn[1], cn[2], cn[3], pu, pv) * flip);
         else
           out.n.push_back(patchNormal(pu, pv) * flip);
       }

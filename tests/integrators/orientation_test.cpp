@@ -47,6 +47,20 @@ TEST(Orientation, ReverseOrientationFlipsMeshesWithAndWithoutNormals) {
   }
 }
 
+// The same for a bilinear patch with "N" (pbrt-v4's BilinearPatchMesh negates N too).
+TEST(Orientation, ReverseOrientationFlipsBilinearPatchesWithNormals) {
+  const std::string patch = R"(Shape "bilinearmesh" "point3 P" [ -1 -1 0  1 -1 0  -1 1 0  1 1 0 ]
+  "integer indices" [ 0 1 2 3 ] "normal N" [ 0 0 1  0 0 1  0 0 1  0 0 1 ]
+)";
+  Normal3f ns;
+  Normal3f n = hitNormal(patch, &ns);
+  EXPECT_GT(n.z, 0.99f);
+  EXPECT_GT(ns.z, 0.99f);
+  n = hitNormal("ReverseOrientation\n" + patch, &ns);
+  EXPECT_LT(n.z, -0.99f);
+  EXPECT_LT(ns.z, -0.99f);
+}
+
 // The emitting side of a one-sided area light follows the same rule: seen from +z the quad is
 // bright, under ReverseOrientation it is black from +z, whether or not the mesh has normals.
 TEST(Orientation, AreaLightEmitsOnTheReversedSide) {
