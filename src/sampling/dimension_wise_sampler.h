@@ -1,5 +1,5 @@
 // Base for samplers whose value in each dimension is a function of (current sample, dimension)
-// alone (Halton, global Sobol): get1D/get2D just walk the dimension counter. Derived classes
+// alone (Halton): get1D/get2D just walk the dimension counter. Derived classes
 // provide `float sampleDimension(int dim) const` and set `dimension_` in startPixelSample.
 #pragma once
 

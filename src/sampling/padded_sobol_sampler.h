@@ -18,16 +18,17 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "sampling/randomization.h"
 #include "sampling/sampler.h"
+#include "sampling/sobol.h"
 
 namespace pathlab {
 
 class PaddedSobolSampler final : public Sampler {
  public:
-  PaddedSobolSampler(int samplesPerPixel, Randomization randomization, uint64_t seed)
-      : samplesPerPixel_(samplesPerPixel), randomization_(randomization), seed_(seed) {}
+  PaddedSobolSampler(int samplesPerPixel, Randomization randomization, uint64_t seed);
 
   std::string name() const override { return "paddedsobol"; }
   int samplesPerPixel() const override { return samplesPerPixel_; }
@@ -44,12 +45,32 @@ class PaddedSobolSampler final : public Sampler {
  private:
   // The Sobol' index this pixel sample uses in the current dimension, and the scramble keys.
   uint64_t shuffledIndex(uint64_t dimensionHash) const;
+  // The hashes of (pixel, dimension): h = hashCombine(pixelKey_, dim) picks the shuffle (low 32
+  // bits) and the 1D scramble (high 32), keys2D = mixBits(h) the 2D scrambles. They are the same
+  // for all samples of a pixel, so they are cached per pixel for the first CachedDimensions.
+  struct DimensionHashes {
+    uint64_t generation = 0;  // == pixelGeneration_ when filled for the current pixel
+    uint64_t h = 0, keys2D = 0;
+  };
+  static constexpr int CachedDimensions = 1024;
+  DimensionHashes dimensionHashes(int dim);
+  uint32_t dimension0(uint64_t a) const;
 
   int samplesPerPixel_;
   Randomization randomization_;
   uint64_t seed_;
+  bool reversed_;               // sobolValuesReversed(randomization_)
+  SobolNibbleTable dimension0_;  // sobolNibbleTable(0, reversed_)
+  SobolNibbleTable dimension1_;  // sobolNibbleTable(1, reversed_)
+  // The current pixel and its hash, recomputed only when the pixel changes.
+  bool havePixel_ = false;
+  Point2i pixel_{0, 0};
   uint64_t pixelKey_ = 0;  // hash of (pixel, seed); dimension hashes derive from it
+  uint64_t pixelGeneration_ = 1;  // incremented whenever the pixel changes
+  std::vector<DimensionHashes> dimensionHashes_;
   int sampleIndex_ = 0;
+  uint64_t roundBase_ = 0;      // (sampleIndex_ / spp) * spp
+  uint32_t sampleInRound_ = 0;  // sampleIndex_ % spp
   int dimension_ = 0;
 };
 

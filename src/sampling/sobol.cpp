@@ -53,4 +53,39 @@ const uint32_t* sobolMatrices() {
   return matrices.data();
 }
 
+uint32_t owenScrambleFloatDigits(uint32_t v, uint32_t seed) {
+  return owenScrambleLeadingDigits(v, seed, 24);
+}
+
+SobolNibbleTable sobolNibbleTable(int dim, bool reversed) {
+  SobolNibbleTable t;
+  const uint32_t* columns = sobolMatrices() + size_t(dim) * SobolIndexBits;
+  for (int q = 0; q < 16; ++q) {
+    uint32_t c[4];
+    for (int b = 0; b < 4; ++b)
+      c[b] = reversed ? reverseBits32(columns[4 * q + b]) : columns[4 * q + b];
+    // entry[x] = entry[x without its highest bit] ^ the column of that bit.
+    t.entry[q][0] = 0;
+    for (int x = 1; x < 16; ++x) {
+      int high = x >= 8 ? 3 : x >= 4 ? 2 : x >= 2 ? 1 : 0;
+      t.entry[q][x] = t.entry[q][x ^ (1 << high)] ^ c[high];
+    }
+  }
+  return t;
+}
+
+const SobolNibbleTable* sobolNibbleTables(bool reversed) {
+  auto build = [](bool rev) {
+    std::vector<SobolNibbleTable> t(static_cast<size_t>(SobolDimensions));
+    for (int d = 0; d < SobolDimensions; ++d) t[size_t(d)] = sobolNibbleTable(d, rev);
+    return t;
+  };
+  if (reversed) {
+    static const std::vector<SobolNibbleTable> tables = build(true);
+    return tables.data();
+  }
+  static const std::vector<SobolNibbleTable> tables = build(false);
+  return tables.data();
+}
+
 }  // namespace pathlab

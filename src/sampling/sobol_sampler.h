@@ -14,14 +14,19 @@
 // fastowen (default) / owen), keyed by hash(d, seed). Past the table (d >= 3667) values are
 // independent hashes of (pixel, sample index, dimension, seed): deliberate padding, never a wrap.
 // Sample indices >= samplesPerPixel() continue the sequence (time-budget renders).
+//
+// Cost (docs/qmc.md, "Cost per draw"): the global index and its nibble split are computed once
+// per startPixelSample, the per-dimension scramble keys once per sampler, the pixel's hashes once
+// per pixel; a draw is then a few table lookups and the scramble.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "sampling/randomization.h"
-#include "sampling/dimension_wise_sampler.h"
 #include "sampling/sampler.h"
+#include "sampling/sobol.h"
 
 namespace pathlab {
 
@@ -36,12 +41,13 @@ class SobolPixelIndexer {
 
  private:
   int m_;
-  // inverse_[j]: the low-index-bit pattern whose first m digits of (x_0, x_1) are unit vector j
-  // of the 2m-bit vector (x_0 digits << m | x_1 digits).
-  uint64_t inverse_[64];
+  SobolNibbleTable dimension1_;  // for the leading digits of x_1
+  // The inverse map by nibbles: inverseNibbles_[q][x] is the low-index-bit pattern whose first m
+  // digits of (x_0, x_1), as the 2m-bit vector (x_0 digits << m | x_1 digits), are x << 4q.
+  uint64_t inverseNibbles_[8][16];
 };
 
-class SobolSampler final : public DimensionWiseSampler<SobolSampler> {
+class SobolSampler final : public Sampler {
  public:
   SobolSampler(int samplesPerPixel, Point2i fullResolution, Randomization randomization,
                uint64_t seed);
@@ -53,21 +59,36 @@ class SobolSampler final : public DimensionWiseSampler<SobolSampler> {
   int log2Scale() const { return indexer_.log2Scale(); }
 
   void startPixelSample(Point2i pixel, int sampleIndex, int dim = 0) override;
+  float get1D() override;
+  Point2f get2D() override;
+  std::unique_ptr<Sampler> clone() const override { return std::make_unique<SobolSampler>(*this); }
 
   uint64_t sobolIndex() const { return sobolIndex_; }
 
  private:
-  friend class DimensionWiseSampler<SobolSampler>;
   float sampleDimension(int dim) const;
+  float tableDimension(int dim) const;  // the common case of sampleDimension
 
   int samplesPerPixel_;
   Randomization randomization_;
   uint64_t seed_;
   uint64_t seedKey_;  // mixed seed, for the per-dimension scramble keys
   SobolPixelIndexer indexer_;
-  uint64_t pixelKey_ = 0;  // hash of (pixel, seed)
+  const SobolNibbleTable* tables_;  // sobolNibbleTables(reversed_)
+  bool reversed_;                   // sobolValuesReversed(randomization_)
+  // The scramble key of every table dimension, uint32_t(hashCombine(seedKey_, d)): computed once
+  // per sampler (shared by its clones) instead of once per draw.
+  std::shared_ptr<const std::vector<uint32_t>> dimensionKeys_;
+  const uint32_t* keys_;  // dimensionKeys_->data()
+  // The current pixel and what depends on it alone, recomputed only when the pixel changes.
+  bool havePixel_ = false;
+  Point2i pixel_{0, 0};
+  uint64_t pixelKey_ = 0;           // hash of (pixel, seed)
+  uint32_t offsetKeys_[2] = {0, 0};  // scramble keys of the film offsets (dimensions 0 and 1)
   int sampleIndex_ = 0;
+  int dimension_ = 0;
   uint64_t sobolIndex_ = 0;
+  SobolNibbleIndex nibbles_;  // of sobolIndex_
 };
 
 }  // namespace pathlab
