@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 T=${1:-20}
-P=build/pathlab
+P=${PATHLAB:-build/pathlab}
 SH=../shared/scenes
 OUT=out/compare-figures
 mkdir -p "$OUT" docs/images
