@@ -94,13 +94,15 @@ endforeach()
 
 # The compare report in a real browser (headless Chromium, scripts/headless_browser.py): exits
 # 77 (skipped) where chromium is missing or cannot start.
+# It runs the CLI, so it exists only where the test targets build it (not in the sanitizer
+# subset, PATHLAB_TESTS_BUILD_CLI=OFF).
 find_package(Python3 COMPONENTS Interpreter QUIET)
-if(Python3_Interpreter_FOUND)
+if(Python3_Interpreter_FOUND AND PATHLAB_TESTS_BUILD_CLI)
   add_test(NAME compare_browser
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/tools/compare_browser_test.py
             --pathlab $<TARGET_FILE:pathlab>)
   set_tests_properties(compare_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
-else()
+elseif(NOT Python3_Interpreter_FOUND)
   message(STATUS "python3 not found: no compare_browser test")
 endif()
 
